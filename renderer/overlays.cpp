@@ -209,7 +209,7 @@ class Builder {
 
 // ---- The mesh layer: wireframe and tangent frames ----
 
-void addWireframe(Builder& b, const Mesh& mesh) {
+void addWireframe(Builder& b, const Mesh& mesh, const ModelTransform& model) {
   // Each edge of a patch once. Where two patches meet, their edges are two copies of one line:
   // the second fails the depth test instead of darkening the first.
   std::vector<std::uint64_t> edges;
@@ -221,12 +221,14 @@ void addWireframe(Builder& b, const Mesh& mesh) {
     }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (std::uint64_t e : edges) b.wire(mesh.vertices[e >> 32].position, mesh.vertices[e & 0xffffffffu].position, 1.1f);
+  for (std::uint64_t e : edges)
+    b.wire(model.point(mesh.vertices[e >> 32].position), model.point(mesh.vertices[e & 0xffffffffu].position), 1.1f);
 }
 
 // The vertex attributes at patch parameters (u, v), interpolated over the triangle of the
-// level x level grid that holds (u, v), exactly as the rasteriser interpolates them there.
-Vertex atParameter(const Mesh& mesh, std::size_t patchBase, int level, float u, float v) {
+// level x level grid that holds (u, v), exactly as the rasteriser interpolates them there, and
+// taken into the world as shaders/surface.vert takes them.
+Vertex atParameter(const Mesh& mesh, const ModelTransform& model, std::size_t patchBase, int level, float u, float v) {
   const int i = std::min(int(u * float(level)), level - 1), j = std::min(int(v * float(level)), level - 1);
   const float fu = u * float(level) - float(i), fv = v * float(level) - float(j);
   auto corner = [&](int di, int dj) -> const Vertex& {
@@ -245,29 +247,32 @@ Vertex atParameter(const Mesh& mesh, std::size_t patchBase, int level, float u, 
     out.bitangent += w[k] * v3[std::size_t(k)]->bitangent;
     out.degenerate += w[k] * v3[std::size_t(k)]->degenerate;
   }
+  out.position = model.point(out.position);
+  out.normal = model.normal(out.normal);
+  out.tangent = model.vector(out.tangent);
+  out.bitangent = model.vector(out.bitangent);
   return out;
 }
 
-// Surface area of each patch's triangles.
-std::vector<float> patchAreas(const Mesh& mesh, std::size_t perPatch) {
+// Surface area of each patch's triangles, in the world.
+std::vector<float> patchAreas(const Mesh& mesh, const ModelTransform& model, std::size_t perPatch) {
   std::vector<float> area(mesh.vertices.size() / perPatch, 0.0f);
-  for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const glm::vec3 a = mesh.vertices[mesh.indices[t]].position;
-    area[mesh.indices[t] / perPatch] += 0.5f * glm::length(glm::cross(mesh.vertices[mesh.indices[t + 1]].position - a,
-                                                                      mesh.vertices[mesh.indices[t + 2]].position - a));
-  }
+  auto at = [&](std::size_t t) { return model.point(mesh.vertices[mesh.indices[t]].position); };
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    area[mesh.indices[t] / perPatch] += 0.5f * glm::length(glm::cross(at(t + 1) - at(t), at(t + 2) - at(t)));
   return area;
 }
 
 // One frame: T and B keep their directions (the angle between them is the skew the general
 // inverse TBN undoes) and their ratio of lengths (the stretch), scaled to about `size`.
 // markSize: the degenerate marker's, the same on every patch so it reads.
-void addFrame(Builder& b, const Vertex& f, float size, float markSize) {
+void addFrame(Builder& b, const Vertex& f, float size, float markSize, bool dropHandedness) {
   const glm::vec3 P = f.position;
   // Seen from inside, the shaders turn the frame with the normal (B and N flipped): draw that one.
   const float side = glm::dot(f.normal, b.eye() - P) < 0.0f ? -1.0f : 1.0f;
   auto T = direction(f.tangent), B = direction(side * f.bitangent), N = direction(side * f.normal);
   if (!N) return;
+  if (dropHandedness && T) B = direction(glm::cross(*N, *T));  // the mistake, as the shaders make it
   b.arrow(P, P + size * *N, kBlue, 2.2f, 9.0f);
   if (T && B) {
     const float ratio = std::clamp(std::sqrt(glm::length(f.tangent) / glm::length(f.bitangent)), 0.5f, 2.0f);
@@ -279,8 +284,9 @@ void addFrame(Builder& b, const Vertex& f, float size, float markSize) {
       const bool right = glm::dot(glm::cross(*T, *B), *N) > 0.0f;
       const auto arc = Builder::arc(P, *T, *across, 0.32f * size, 0.15f * angle, 0.85f * angle, 8);
       const glm::vec3 colour = right ? kArc : kLeftHanded;
-      b.path({arc.begin(), arc.end() - 1}, colour, 1.4f);
-      b.arrow(arc[arc.size() - 2], arc.back(), colour, 1.4f, 5.0f);
+      const float px = right ? 1.4f : 2.2f;  // the rare left-handed frame stands out
+      b.path({arc.begin(), arc.end() - 1}, colour, px);
+      b.arrow(arc[arc.size() - 2], arc.back(), colour, px, 5.0f);
     }
   }
   if (f.degenerate > 0.5f) {  // the frame was taken from a neighbouring parameter value
@@ -290,13 +296,14 @@ void addFrame(Builder& b, const Vertex& f, float size, float markSize) {
   }
 }
 
-void addTangentFrames(Builder& b, const Mesh& mesh, int level, int density) {
+void addTangentFrames(Builder& b, const Mesh& mesh, const ModelTransform& model, int level, int density,
+                      bool dropHandedness) {
   const std::size_t perPatch = std::size_t(level + 1) * std::size_t(level + 1);
   const std::size_t patches = mesh.vertices.size() / perPatch;
   if (patches == 0 || density < 1) return;
   // Each patch's frames as long as about half its grid spacing (small patches, small frames: the
   // knob and the spout tip stay legible), within a factor of two of the average.
-  const std::vector<float> area = patchAreas(mesh, perPatch);
+  const std::vector<float> area = patchAreas(mesh, model, perPatch);
   float total = 0.0f;
   for (float a : area) total += a;
   const float average = 0.45f * std::sqrt(total / float(patches)) / float(density);
@@ -306,13 +313,13 @@ void addTangentFrames(Builder& b, const Mesh& mesh, int level, int density) {
   for (std::size_t p = 0; p < patches; ++p)
     for (int j = 0; j <= density; ++j)
       for (int i = 0; i <= density; ++i) {
-        const Vertex f = atParameter(mesh, p * perPatch, level, float(i) / float(density), float(j) / float(density));
+        const Vertex f = atParameter(mesh, model, p * perPatch, level, float(i) / float(density), float(j) / float(density));
         const glm::ivec3 key = glm::ivec3(glm::round(f.position * 1e3f));
         if (!drawn.insert(std::uint64_t(key.x & 0xfffff) << 40 | std::uint64_t(key.y & 0xfffff) << 20 |
                           std::uint64_t(key.z & 0xfffff)).second)
           continue;
         const float size = std::clamp(0.45f * std::sqrt(area[p]) / float(density), 0.5f * average, 2.0f * average);
-        addFrame(b, f, size, 0.8f * average);
+        addFrame(b, f, size, 0.8f * average, dropHandedness);
       }
 }
 
@@ -398,7 +405,8 @@ struct Batch {
 struct MeshLayerKey {
   Model model;
   int level, density, height;
-  bool frames, wireframe;
+  bool frames, wireframe, modelMatrixNormals, dropHandedness;
+  glm::vec3 scale;
   float azimuth, elevation, distance, fov;
   glm::vec3 target;
   bool operator==(const MeshLayerKey&) const = default;
@@ -424,13 +432,15 @@ void OverlayPass::draw(Renderer& renderer, const Scene& scene, const RenderTarge
   }
   const OrbitCamera& c = scene.camera;
   const MeshLayerKey key{scene.model, scene.level, o.frameDensity, target.height(), o.tangentFrames, o.wireframe,
+                         scene.mistakes.modelMatrixNormals, scene.mistakes.dropHandedness, scene.scale,
                          c.azimuthDeg, c.elevationDeg, c.distance, c.fovYDeg, c.target};
   if (gpu_->meshKey != key) {
     OverlayGeometry g;
     Builder b(c, target.height(), g);
     const Mesh& mesh = renderer.cpuMesh(scene.model, scene.level);
-    if (o.wireframe) addWireframe(b, mesh);
-    if (o.tangentFrames) addTangentFrames(b, mesh, scene.level, o.frameDensity);
+    const ModelTransform model(scene);
+    if (o.wireframe) addWireframe(b, mesh, model);
+    if (o.tangentFrames) addTangentFrames(b, mesh, model, scene.level, o.frameDensity, scene.mistakes.dropHandedness);
     gpu_->meshLayer.upload(g);
     gpu_->meshKey = key;
   }

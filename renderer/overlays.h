@@ -1,7 +1,9 @@
 // What is drawn over the shaded surface, in 3D and depth-tested against it (Scene::overlays):
 //   - tangent frames at a grid of surface points: T = ∂P/∂u red, B = ∂P/∂v green, N blue; a grey
 //     arc from T to B shows the turning sense (counter-clockwise seen from N: right-handed; a
-//     left-handed frame draws it pink); degenerate frames get a yellow ring;
+//     left-handed frame, on a mirrored teapot, draws it pink); degenerate frames get a yellow
+//     ring; the frames are the ones the shaders use (turned with N on the inside, B = N × T under
+//     the dropHandedness mistake, through the model matrix);
 //   - the vectors of the lighting equation at the probe pixel (the image centre when none is set):
 //     L yellow, N blue, R magenta, H cyan (Blinn), V white — V points at the viewer, so it shows
 //     as ⊙, the sign for an arrow coming out of the picture; the bump methods add the smooth

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -51,15 +52,22 @@ std::optional<glm::dvec3> meetPlane(const Mesh& mesh, std::size_t triangle, cons
 
 glm::vec3 weights(const glm::dvec3& tuv) { return {float(1.0 - tuv.y - tuv.z), float(tuv.y), float(tuv.z)}; }
 
+// The same ray in the mesh's own coordinates. An affine map keeps barycentric weights and the
+// ray's parameter, so a hit found there is the hit in the world.
+Ray toModel(const Ray& world, const glm::mat4& model) {
+  const glm::dmat4 inverse = glm::inverse(glm::dmat4(model));
+  return {glm::dvec3(inverse * glm::dvec4(world.origin, 1.0)), glm::dmat3(inverse) * world.direction};
+}
+
 // ---- What the vertex stage hands the fragment stage, interpolated at a point of a triangle ----
 
 struct Interpolated {
-  glm::vec3 position, normal, tangent, bitangent;
+  glm::vec3 position, normal, tangent, bitangent;  // world space, as shaders/surface.vert outputs them
   glm::vec2 uv;
   float degenerate;
 };
 
-Interpolated interpolate(const Mesh& mesh, std::size_t triangle, const glm::vec3& w) {
+Interpolated interpolate(const Mesh& mesh, std::size_t triangle, const glm::vec3& w, const ModelTransform& m) {
   Interpolated f{};
   for (int k = 0; k < 3; ++k) {
     const Vertex& v = mesh.vertices[mesh.indices[triangle + std::size_t(k)]];
@@ -70,6 +78,10 @@ Interpolated interpolate(const Mesh& mesh, std::size_t triangle, const glm::vec3
     f.uv += w[k] * v.uv;
     f.degenerate += w[k] * v.degenerate;
   }
+  f.position = m.point(f.position);
+  f.normal = m.normal(f.normal);
+  f.tangent = m.vector(f.tangent);
+  f.bitangent = m.vector(f.bitangent);
   return f;
 }
 
@@ -161,9 +173,15 @@ struct PixelProber::Maps {
   Texture depth;
 };
 
+ModelTransform::ModelTransform(const Scene& s)
+    : model(glm::translate(glm::mat4(1.0f), kTeapotCentre) * glm::scale(glm::mat4(1.0f), s.scale) *
+            glm::translate(glm::mat4(1.0f), -kTeapotCentre)),
+      normals(s.mistakes.modelMatrixNormals ? glm::mat3(model) : glm::transpose(glm::inverse(glm::mat3(model)))),
+      mirrors(s.scale.x * s.scale.y * s.scale.z < 0.0f) {}
+
 std::optional<PixelHit> castPixelRay(const Mesh& mesh, const OrbitCamera& camera, int width,
-                                     int height, int x, int y) {
-  const Ray ray = pixelRay(camera, width, height, x, y);
+                                     int height, int x, int y, const glm::mat4& model) {
+  const Ray world = pixelRay(camera, width, height, x, y), ray = toModel(world, model);
   std::optional<PixelHit> best;
   double bestT = 1e30;
   for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
@@ -171,7 +189,7 @@ std::optional<PixelHit> castPixelRay(const Mesh& mesh, const OrbitCamera& camera
     auto tuv = meetPlane(mesh, i, ray, inside);
     if (!tuv || !inside || tuv->x <= 0.0 || tuv->x >= bestT) continue;
     bestT = tuv->x;
-    best = PixelHit{i, weights(*tuv), glm::vec3(ray.origin + tuv->x * ray.direction)};
+    best = PixelHit{i, weights(*tuv), glm::vec3(world.origin + tuv->x * world.direction)};
   }
   return best;
 }
@@ -256,8 +274,9 @@ glm::mat3 generalInverseTBN(glm::vec3 T, glm::vec3 B, glm::vec3 N) {
   return glm::transpose(glm::mat3(glm::cross(B, N), glm::cross(N, T), glm::cross(T, B))) / det;
 }
 
-glm::mat3 orthonormalInverseTBN(glm::vec3 T, glm::vec3 B, glm::vec3 N) {
+glm::mat3 orthonormalInverseTBN(glm::vec3 T, glm::vec3 B, glm::vec3 N, bool skipGramSchmidt) {
   const float handedness = glm::dot(glm::cross(T, B), N) < 0.0f ? -1.0f : 1.0f;
+  if (skipGramSchmidt) return glm::transpose(glm::mat3(glm::normalize(T), glm::normalize(B), N));  // the mistake
   glm::vec3 Tn = T - N * glm::dot(N, T);
   Tn = glm::dot(Tn, Tn) > 1e-20f ? glm::normalize(Tn)
                                  : glm::normalize(glm::cross(N, std::abs(N.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
@@ -285,8 +304,15 @@ void setVectors(ProbeResult& r, glm::vec3 P, glm::vec3 Nd, glm::vec3 Ns, const S
   r.NdotH = glm::dot(Ns, r.H);
 }
 
+// The equation's terms with normal N; under the specularLeak mistake the highlight is kept where
+// the light is behind the surface, as shaders/phong_model.glsl then keeps it.
 PhongTerms phongAt(const Scene& s, glm::vec3 N, const ProbeResult& r, bool blinn = false) {
-  return evaluatePhong(s.light, s.material, s.terms, N, r.L, r.V, r.lightDistance, blinn);
+  PhongTerms t = evaluatePhong(s.light, s.material, s.terms, N, r.L, r.V, r.lightDistance, blinn);
+  if (s.mistakes.specularLeak && s.terms.specular && glm::dot(r.L, N) <= 0.0f) {
+    const float specularDot = blinn ? glm::dot(N, r.H) : glm::dot(2.0f * glm::dot(r.L, N) * N - r.L, r.V);
+    t.specular = s.light.Ii * s.material.ks * std::pow(std::max(specularDot, 0.0f), s.material.shininess);
+  }
+  return t;
 }
 
 // A debug view's colour, as debugOrShaded in shaders/bump_lighting.glsl.
@@ -305,16 +331,16 @@ glm::vec3 debugColour(const Scene& s, const ProbeResult& r, const BumpProbe& b) 
 // The bump methods' pixel: shaders/tangent_space.glsl's surfacePixel, the method's shift of st,
 // the map normal there, and bumpedColour.
 void probeBump(ProbeResult& r, const Scene& s, const BumpTextures& textures, const Texture& normalMap,
-               const Texture& depthMap, const Mesh& mesh, const PixelHit& hit, const Interpolated& f,
-               int width, int height) {
+               const Texture& depthMap, const Mesh& mesh, const ModelTransform& model, const PixelHit& hit,
+               const Interpolated& f, int width, int height) {
   const float tiles = s.bumps.tiles > 0.0f ? s.bumps.tiles : textures.tiles;
   const float strength = s.bumps.mapStrength > 0.0f ? s.bumps.mapStrength : textures.strength;
   // st at the partners in the pixel's 2x2 quad, on this triangle's plane: the GPU's dFdx, dFdy.
   // Quads are aligned in GL window coordinates, whose y runs up.
   auto stAt = [&](int x, int y) {
     bool inside = false;
-    auto tuv = meetPlane(mesh, hit.triangle, pixelRay(s.camera, width, height, x, y), inside);
-    return tuv ? interpolate(mesh, hit.triangle, weights(*tuv)).uv * tiles : f.uv * tiles;
+    auto tuv = meetPlane(mesh, hit.triangle, toModel(pixelRay(s.camera, width, height, x, y), model.model), inside);
+    return tuv ? interpolate(mesh, hit.triangle, weights(*tuv), model).uv * tiles : f.uv * tiles;
   };
   const int windowY = height - 1 - r.pixel.y, quadX = r.pixel.x & ~1, quadY = windowY & ~1;
   const glm::vec2 dx = stAt(quadX + 1, r.pixel.y) - stAt(quadX, r.pixel.y);
@@ -323,13 +349,18 @@ void probeBump(ProbeResult& r, const Scene& s, const BumpTextures& textures, con
 
   BumpProbe b;
   const glm::vec3 N = r.smoothNormal;
-  const glm::vec3 T = f.tangent / tiles, B = r.bitangent / tiles;  // ∂P/∂s = (∂P/∂u) / tiles
+  const glm::vec3 T = f.tangent / tiles;  // ∂P/∂s = (∂P/∂u) / tiles
+  glm::vec3 B = r.bitangent / tiles;
+  if (s.mistakes.dropHandedness) {  // the mistake: B = N × T, whatever the frame's handedness
+    B = glm::length(B) * glm::normalize(glm::cross(N, T));
+    r.bitangent = B * tiles;
+  }
   b.st = f.uv * tiles;
   const float det = glm::dot(T, glm::cross(B, N));
   const bool usable = std::abs(det) > 1e-12f * glm::length(T) * glm::length(B) &&
                       glm::length(T) * glm::length(B) > 1e-20f;
   b.generalInverse = s.bumps.frame == TbnFrame::General && usable;
-  b.inverseTBN = b.generalInverse ? generalInverseTBN(T, B, N) : orthonormalInverseTBN(T, B, N);
+  b.inverseTBN = b.generalInverse ? generalInverseTBN(T, B, N) : orthonormalInverseTBN(T, B, N, s.mistakes.skipGramSchmidt);
   setVectors(r, f.position, N, N, s);
   b.Lt = b.inverseTBN * r.L;
   b.Vt = b.inverseTBN * r.V;
@@ -399,7 +430,7 @@ void probeBump(ProbeResult& r, const Scene& s, const BumpTextures& textures, con
   const glm::vec3 Ns = s.bumps.bumpSpecular ? b.bumpedNormal : N;
   setVectors(r, f.position, b.bumpedNormal, Ns, s);
   const PhongTerms bumped = phongAt(s, b.bumpedNormal, r), smooth = phongAt(s, N, r);
-  const float lit = b.shadow * (glm::dot(N, r.L) > 0.0f ? 1.0f : 0.0f);
+  const float lit = b.shadow * (glm::dot(N, r.L) > 0.0f || s.mistakes.specularLeak ? 1.0f : 0.0f);
   r.terms.ambient = bumped.ambient;
   r.terms.diffuse = lit * bumped.diffuse;
   r.terms.specular = lit * (s.bumps.bumpSpecular ? bumped.specular : smooth.specular);
@@ -413,15 +444,23 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
   r.pixel = pixel;
   r.method = s.method;
   const Mesh& mesh = renderer.cpuMesh(s.model, s.level);
-  const std::optional<PixelHit> hit = castPixelRay(mesh, s.camera, width, height, pixel.x, pixel.y);
+  const ModelTransform model(s);
+  const std::optional<PixelHit> hit = castPixelRay(mesh, s.camera, width, height, pixel.x, pixel.y, model.model);
   if (!hit) return r;
   r.hit = true;
-  const Interpolated f = interpolate(mesh, hit->triangle, hit->barycentric);
+  const Interpolated f = interpolate(mesh, hit->triangle, hit->barycentric, model);
   const glm::vec3 eye = eyePosition(s.camera);
-  auto vertex = [&](int k) -> const Vertex& { return mesh.vertices[mesh.indices[hit->triangle + std::size_t(k)]]; };
-  const glm::vec3 faceNormal = glm::cross(vertex(1).position - vertex(0).position, vertex(2).position - vertex(0).position);
-  // gl_FrontFacing: counter-clockwise on screen, i.e. the face's winding normal toward the eye.
-  r.frontFacing = glm::dot(faceNormal, eye - vertex(0).position) > 0.0f;
+  // The triangle's corners in the world, with the normals the vertex stage hands on.
+  std::array<glm::vec3, 3> corner, cornerNormal;
+  for (int k = 0; k < 3; ++k) {
+    const Vertex& v = mesh.vertices[mesh.indices[hit->triangle + std::size_t(k)]];
+    corner[std::size_t(k)] = model.point(v.position);
+    cornerNormal[std::size_t(k)] = model.normal(v.normal);
+  }
+  const glm::vec3 faceNormal = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+  // gl_FrontFacing: counter-clockwise on screen (clockwise where the renderer mirrors), i.e. the
+  // face's winding normal toward the eye.
+  r.frontFacing = (glm::dot(faceNormal, eye - corner[0]) > 0.0f) != model.mirrors;
   r.uv = f.uv;
   r.degenerate = f.degenerate > 0.5f;
   r.tangent = f.tangent;
@@ -431,8 +470,8 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
   switch (s.method) {
     case Method::Flat: {  // shaders/flat.geom: the face normal, once, at the centroid
       glm::vec3 N = glm::normalize(faceNormal);
-      if (glm::dot(N, vertex(0).normal + vertex(1).normal + vertex(2).normal) < 0.0f) N = -N;
-      setVectors(r, (vertex(0).position + vertex(1).position + vertex(2).position) / 3.0f, N, N, s);
+      if (glm::dot(N, cornerNormal[0] + cornerNormal[1] + cornerNormal[2]) < 0.0f) N = -N;
+      setVectors(r, (corner[0] + corner[1] + corner[2]) / 3.0f, N, N, s);
       r.terms = phongAt(s, N, r);
       r.note = "flat: evaluated once per triangle, at its centroid, with the face normal";
       break;
@@ -441,8 +480,9 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
       const glm::vec3 N = glm::normalize(f.normal);
       setVectors(r, hit->position, N, N, s);
       for (int k = 0; k < 3; ++k) {
-        PhongTerms t = evaluatePhongAt(s.light, s.material, s.terms, vertex(k).position,
-                                       glm::normalize(vertex(k).normal), eye);
+        ProbeResult atCorner;
+        setVectors(atCorner, corner[std::size_t(k)], glm::normalize(cornerNormal[std::size_t(k)]), glm::normalize(cornerNormal[std::size_t(k)]), s);
+        const PhongTerms t = phongAt(s, atCorner.N, atCorner);
         r.terms.ambient += hit->barycentric[k] * t.ambient;
         r.terms.diffuse += hit->barycentric[k] * t.diffuse;
         r.terms.specular += hit->barycentric[k] * t.specular;
@@ -466,7 +506,7 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
     }
     default: {
       const Maps& m = maps(s.bumps);
-      probeBump(r, s, renderer.maps(s.bumps), m.normal, m.depth, mesh, *hit, f, width, height);
+      probeBump(r, s, renderer.maps(s.bumps), m.normal, m.depth, mesh, model, *hit, f, width, height);
       break;
     }
   }
@@ -513,7 +553,7 @@ std::string probeJson(const ProbeResult& r) {
   j += ", \"position\": " + array(r.position) + ", \"uv\": " + array(r.uv) +
        ", \"front_facing\": " + (r.frontFacing ? "true" : "false") +
        ", \"degenerate\": " + (r.degenerate ? "true" : "false") + ", \"T\": " + array(r.tangent) +
-       ", \"B\": " + array(r.bitangent) + ", \"L\": " + array(r.L) + ", \"N\": " + array(r.N) +
+       ", \"B\": " + array(r.bitangent) + ", \"L\": " + array(r.L) + ", \"N\": " + array(r.N) + ", \"N_smooth\": " + array(r.smoothNormal) +
        ", \"R\": " + array(r.R) + ", \"V\": " + array(r.V) + ", \"H\": " + array(r.H) +
        ", \"light_distance\": " + number(r.lightDistance) + ", \"L_dot_N\": " + number(r.LdotN) +
        ", \"R_dot_V\": " + number(r.RdotV) + ", \"N_dot_H\": " + number(r.NdotH) +
@@ -542,7 +582,7 @@ std::vector<std::string> probeLines(const ProbeResult& r) {
                   ", uv " + tuple(r.uv) + (r.frontFacing ? "" : " (inside)") +
                   (r.degenerate ? " (degenerate frame)" : ""));
   if (!r.note.empty()) lines.push_back(r.note);
-  lines.push_back("L = " + tuple(r.L) + "   N = " + tuple(r.N));
+  lines.push_back("L = " + tuple(r.L) + (r.bump ? "   N' = " : "   N = ") + tuple(r.N));
   lines.push_back("R = " + tuple(r.R) + "   V = " + tuple(r.V));
   const bool blinn = r.method == Method::Blinn;
   lines.push_back("L·N = " + fixed(r.LdotN) + (blinn ? "   N·H = " + fixed(r.NdotH) : "   R·V = " + fixed(r.RdotV)) +
@@ -557,14 +597,15 @@ std::vector<std::string> probeLines(const ProbeResult& r) {
       lines.push_back("parallax offset = " + tuple(b.offset) + "   d = " + fixed(b.depth) +
                       (b.layers ? "   layers " + std::to_string(b.layers) : "") +
                       (b.shadow < 1.0f ? "   in shadow" : ""));
-    lines.push_back("bumped normal N' = " + tuple(b.bumpedNormal));
+    lines.push_back("N' is the bumped normal; the smooth one N = " + tuple(r.smoothNormal));
   }
-  lines.push_back("ambient   ka·Ia        = " + tuple(r.terms.ambient));
-  lines.push_back(std::string("diffuse   kd·(L·N)·Ii  = ") + tuple(r.terms.diffuse));
-  lines.push_back(std::string(blinn ? "specular  ks·(N·H)^n·Ii = " : "specular  ks·(R·V)^n·Ii = ") +
+  // Padded by hand: '·' is one column but two bytes.
+  lines.push_back("ambient   ka·Ia          = " + tuple(r.terms.ambient));
+  lines.push_back("diffuse   kd·(L·N)·Ii    = " + tuple(r.terms.diffuse));
+  lines.push_back(std::string(blinn ? "specular  ks·(N·H)^n·Ii  = " : "specular  ks·(R·V)^n·Ii  = ") +
                   tuple(r.terms.specular));
-  lines.push_back("sum       I            = " + tuple(r.terms.sum()));
-  if (r.colour != r.terms.sum()) lines.push_back("pixel (debug view)     = " + tuple(r.colour));
+  lines.push_back("sum       I              = " + tuple(r.terms.sum()));
+  if (r.colour != r.terms.sum()) lines.push_back("pixel     (debug view)   = " + tuple(r.colour));
   return lines;
 }
 

@@ -27,9 +27,23 @@ struct PixelHit {
   glm::vec3 barycentric;  // weights of its three vertices: what the GPU interpolates with
   glm::vec3 position;
 };
-// (x, y) counts pixels from the top left, as images and Overlays::probe do.
+// (x, y) counts pixels from the top left, as images and Overlays::probe do; the mesh is drawn
+// through `model`, and `position` is in the world.
 std::optional<PixelHit> castPixelRay(const Mesh& mesh, const OrbitCamera& camera, int width,
-                                     int height, int x, int y);
+                                     int height, int x, int y, const glm::mat4& model = glm::mat4(1.0f));
+
+// The scene's model matrix as Renderer::setUniforms sets it: a scale about the teapot's centre.
+// Positions and tangents go through it, normals through its inverse transpose (or through the
+// matrix itself, the modelMatrixNormals mistake).
+struct ModelTransform {
+  explicit ModelTransform(const Scene& scene);
+  glm::mat4 model;
+  glm::mat3 normals;
+  bool mirrors;  // det < 0: the renderer turns the front-face winding round with it
+  glm::vec3 point(glm::vec3 p) const { return glm::vec3(model * glm::vec4(p, 1.0f)); }
+  glm::vec3 vector(glm::vec3 v) const { return glm::mat3(model) * v; }
+  glm::vec3 normal(glm::vec3 n) const { return normals * n; }
+};
 
 // What the bump methods add: the steps of shaders/tangent_space.glsl and the method's shader.
 struct BumpProbe {

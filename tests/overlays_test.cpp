@@ -156,5 +156,25 @@ TEST_F(OverlaysTest, DegenerateFramesAreMarked) {
   EXPECT_GT(yellow, 10);
 }
 
+// A mirrored teapot has left-handed frames: their arc from T to B turns the other way and is
+// drawn pink. Dropping the handedness (B = N × T) makes them right-handed again, wrongly.
+TEST_F(OverlaysTest, MirroredFramesShowTheirHandedness) {
+  auto pinkPixels = [&](const Scene& scene) {
+    const FloatImage alone = overlaysAlone(scene);
+    int pink = 0;
+    for (std::size_t i = 0; i < alone.rgba.size(); i += 4)
+      pink += alone.rgba[i] == 1.0f && std::abs(alone.rgba[i + 1] - 0.40f) < 1e-6f && std::abs(alone.rgba[i + 2] - 0.62f) < 1e-6f;
+    return pink;
+  };
+  Scene scene = baseScene();
+  scene.camera.distance = 5.0f;
+  scene.overlays.tangentFrames = true;
+  EXPECT_EQ(pinkPixels(scene), 0);
+  scene.scale = {-1.0f, 1.0f, 1.0f};
+  EXPECT_GT(pinkPixels(scene), 20);
+  scene.mistakes.dropHandedness = true;
+  EXPECT_EQ(pinkPixels(scene), 0);
+}
+
 }  // namespace
 }  // namespace bumplab

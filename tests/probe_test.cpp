@@ -162,6 +162,52 @@ TEST_F(ProbeTest, MarchingMethodsMatchAtMostPixels) {
   }
 }
 
+// The model matrix (a non-uniform scale, a mirror) and the common mistakes change what the
+// shaders compute; the probe follows each.
+TEST_F(ProbeTest, FollowsTheModelMatrixAndTheMistakes) {
+  struct Case {
+    const char* name;
+    Method method;
+    glm::vec3 scale;
+    Mistakes mistakes;
+  };
+  const Case cases[] = {
+      {"squashed", Method::Phong, {1.0f, 0.6f, 1.3f}, {}},
+      {"mirrored", Method::Blinn, {-1.0f, 1.0f, 1.0f}, {}},
+      {"mirrored flat", Method::Flat, {-1.0f, 1.0f, 1.0f}, {}},
+      {"squashed gouraud", Method::Gouraud, {1.0f, 0.6f, 1.3f}, {}},
+      {"model-matrix normals", Method::Phong, {1.0f, 0.6f, 1.3f}, {false, false, true, false}},
+      {"specular leak", Method::Phong, {1.0f, 1.0f, 1.0f}, {false, false, false, true}},
+      {"mirrored bumps", Method::Normal, {-1.0f, 1.0f, 1.0f}, {}},
+      {"no handedness", Method::Normal, {-1.0f, 1.0f, 1.0f}, {true, false, false, false}},
+      {"no Gram-Schmidt", Method::Normal, {1.0f, 0.6f, 1.3f}, {false, true, false, false}},
+  };
+  for (const Case& c : cases) {
+    Scene scene = smoothScene(c.method);
+    scene.scale = c.scale;
+    scene.mistakes = c.mistakes;
+    if (c.mistakes.skipGramSchmidt) scene.bumps.frame = TbnFrame::Orthonormal;
+    if (c.mistakes.specularLeak) scene.light.position = {2.7f, -1.0f, -6.8f};  // behind the teapot, facing the eye
+    Errors e = probeGrid(scene);
+    EXPECT_GT(e.probed, 100) << c.name;
+    if (c.mistakes.specularLeak) {  // the case is not vacuous: highlights where L·N <= 0
+      int leaks = 0;
+      for (int y = 4; y < kHeight; y += 5)
+        for (int x = 3; x < kWidth; x += 5) {
+          const ProbeResult r = prober.probe(renderer, scene, kWidth, kHeight, {x, y});
+          leaks += r.hit && r.LdotN <= 0.0f && r.terms.specular.x > 1e-3f;
+        }
+      EXPECT_GT(leaks, 5);
+    }
+    if (usesMaps(c.method)) {
+      EXPECT_LE(e.at(0.5), kBumpMedianTolerance) << c.name;
+      EXPECT_LE(e.at(0.99), kBumpTolerance99) << c.name;
+    } else {
+      EXPECT_LE(e.at(1.0), kSmoothTolerance) << c.name;
+    }
+  }
+}
+
 TEST_F(ProbeTest, BumpNumbersAreReported) {
   Scene scene = smoothScene(Method::Parallax);
   const ProbeResult r = prober.probe(renderer, scene, kWidth, kHeight, {kWidth / 2, kHeight / 2});
