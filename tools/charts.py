@@ -62,6 +62,52 @@ def is_default(r, mesh_level):
     return r["frame"] == "general" and r["layers"] in ("8-32", "32") and r["refine"] in ("", "5")
 
 
+MARCHING = ("steep", "pom", "relief")
+
+
+def short_label(r):
+    """What tells two settings of one method apart: layers, refinement, frame."""
+    text = r["layers"]
+    if r["refine"]:
+        text += " r" + r["refine"]
+    if r["frame"] == "orthonormal":
+        text += " ortho"
+    return text
+
+
+def draw_group(ax, g, mesh_level, zoom):
+    seen = set()
+    for r in g:
+        colour, marker = style(r["method"])
+        if r["preset"]:
+            ax.scatter(r["ms"], r["rmse"], s=320 if zoom else 220, marker=PEER_MARKER, c=colour,
+                       edgecolors="black", linewidths=1.0, zorder=5)
+            if zoom:
+                ax.annotate(r["preset"], (r["ms"], r["rmse"]), xytext=(9, 4), textcoords="offset points",
+                            fontsize=8.5, fontweight="bold")
+            continue
+        default = is_default(r, mesh_level)
+        label = r["method"] if r["method"] not in seen else None
+        seen.add(r["method"])
+        ax.scatter(r["ms"], r["rmse"], s=100 if default else 45, marker=marker, c=colour, label=label,
+                   edgecolors="black" if default else "none", linewidths=1.4, zorder=4, alpha=0.9)
+        if zoom and r["method"] in MARCHING:
+            ax.annotate(short_label(r) + (" (default)" if default else ""), (r["ms"], r["rmse"]),
+                        xytext=(5, -10), textcoords="offset points", fontsize=7, color=colour)
+        elif not zoom and r["method"] == "displaced":
+            ax.annotate("L%d" % r["level"], (r["ms"], r["rmse"]), xytext=(4, 4), textcoords="offset points",
+                        fontsize=7)
+    front = pareto([(r["ms"], r["rmse"]) for r in g])
+    ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="#444444", linestyle="--",
+            linewidth=1.2, zorder=3, label="Pareto front")
+    ax.scatter([], [], s=160, marker=PEER_MARKER, c="white", edgecolors="black", label="peer preset")
+    phong = [r for r in g if r["method"] == "phong" and r["level"] == mesh_level]
+    if phong:
+        ax.axvline(phong[0]["ms"], color=style("phong")[0], linestyle=":", linewidth=1)
+        ax.annotate(" plain Phong: shading cost 0", (phong[0]["ms"], 0.02), xycoords=("data", "axes fraction"),
+                    fontsize=7.5, color=style("phong")[0])
+
+
 def tradeoff(args):
     rows = read_rows(args.csv)
     groups = []
@@ -69,54 +115,44 @@ def tradeoff(args):
         key = (r["map"], r["depth_scale"])
         if r["map"] != "none" and key not in groups:
             groups.append(key)
-    # The groups with a sweep (many rows); the peers' depth first.
-    counts = {g: sum(1 for r in rows if (r["map"], r["depth_scale"]) == g) for g in groups}
-    groups = [g for g in groups if counts[g] >= min(8, max(counts.values()))]
-    groups.sort(key=lambda g: (abs(g[1] - args.peer_depth) > 1e-6, g[1], g[0]))
-    groups = groups[:4]
-    mesh_level = max((r["level"] for r in rows if r["method"] == "normal"), default=0)
+    # The peers' depth scale: where the sweep and the peer presets are.
+    peer = [g for g in groups if abs(g[1] - args.peer_depth) < 1e-6] or groups[:1]
     phong_levels = [r["level"] for r in rows if r["method"] == "phong" and r["map"] != "none"]
-    mesh_level = max(set(phong_levels), key=phong_levels.count) if phong_levels else mesh_level
-    cols = min(len(groups), 2)
-    nrows = (len(groups) + cols - 1) // cols
-    fig, axes = plt.subplots(nrows, cols, figsize=(7.5 * cols, 5.6 * nrows), squeeze=False)
-    for ax, (m, depth) in zip(axes.flat, groups):
+    mesh_level = max(set(phong_levels), key=phong_levels.count) if phong_levels else 0
+    fig, axes = plt.subplots(2, len(peer), figsize=(8.2 * len(peer), 11.5), squeeze=False)
+    for col, (m, depth) in enumerate(peer):
         g = [r for r in rows if (r["map"], r["depth_scale"]) == (m, depth)]
-        seen = set()
-        for r in g:
-            colour, marker = style(r["method"])
-            if r["preset"]:
-                ax.scatter(r["ms"], r["rmse"], s=260, marker=PEER_MARKER, c=colour, edgecolors="black",
-                           linewidths=1.0, zorder=5)
-                ax.annotate(r["preset"], (r["ms"], r["rmse"]), xytext=(8, 6), textcoords="offset points",
-                            fontsize=8.5, fontweight="bold")
-                continue
-            default = is_default(r, mesh_level)
-            label = r["method"] if r["method"] not in seen else None
-            seen.add(r["method"])
-            ax.scatter(r["ms"], r["rmse"], s=90 if default else 40, marker=marker, c=colour, label=label,
-                       edgecolors="black" if default else "none", linewidths=1.2, zorder=4, alpha=0.9)
-            if default and r["method"] in ("pom", "relief", "steep", "normal"):
-                ax.annotate("default", (r["ms"], r["rmse"]), xytext=(-6, -13), textcoords="offset points",
-                            fontsize=7.5, ha="right", color=colour)
-        front = pareto([(r["ms"], r["rmse"]) for r in g])
-        xs = [p[0] for p in front]
-        ys = [p[1] for p in front]
-        ax.step(xs, ys, where="post", color="#444444", linestyle="--", linewidth=1.2, zorder=3,
-                label="Pareto front")
-        ax.scatter([], [], s=200, marker=PEER_MARKER, c="white", edgecolors="black", label="peer preset")
-        ax.set_xscale("log")
-        ax.set_xlabel("time per frame (ms, log scale; %s, median after warm-up)" % g[0]["resolution"])
-        ax.set_ylabel("error against the displaced reference (RMSE, linear RGB)")
-        ax.set_title("%s map, depth scale %.2f (%d views)" % (m, depth, g[0]["views"]))
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right", ncol=2)
-    for ax in list(axes.flat)[len(groups):]:
-        ax.axis("off")
-    fig.suptitle("Speed against accuracy: lower left is better; black-edged markers are bumplab's defaults",
-                 fontsize=12)
+        res = "%s, %d views" % (g[0]["resolution"], g[0]["views"])
+        top, bottom = axes[0][col], axes[1][col]
+        draw_group(top, g, mesh_level, zoom=False)
+        top.set_xscale("log")
+        top.set_title("%s map, depth scale %.2f: every setting" % (m, depth))
+        # The zoom: the parallax family against the peers, where the choice is made.
+        z = [r for r in g if r["method"] in MARCHING]
+        draw_group(bottom, z, mesh_level, zoom=True)
+        xs = [r["ms"] for r in z]
+        # The orthonormal frame's settings lie far above on the stretched patches: keep the
+        # scale for the general frame's, and say where those went.
+        ys = [r["rmse"] for r in z if r["frame"] != "orthonormal"]
+        above = [r for r in z if r["frame"] == "orthonormal" and r["rmse"] > max(ys, default=0)]
+        if above:
+            bottom.annotate("off the top: orthonormal frame, RMSE " + ", ".join("%.4f" % r["rmse"] for r in above),
+                            (0.02, 0.97), xycoords="axes fraction", fontsize=8, va="top")
+        if xs:
+            bottom.set_xlim(min(xs) * 0.9, max(xs) * 1.12)
+            pad = (max(ys) - min(ys)) * 0.08 + 1e-5
+            bottom.set_ylim(min(ys) - pad, max(ys) + pad)
+        bottom.set_title("%s: steep, POM and relief settings against the peers (zoom)" % m)
+        for ax in (top, bottom):
+            ax.set_xlabel("time per frame (ms; %s; median after warm-up)" % res)
+            ax.set_ylabel("error against the displaced surface (RMSE, linear RGB)")
+            ax.grid(True, which="both", alpha=0.3)
+        top.legend(fontsize=8, loc="upper right", ncol=2)
+        bottom.legend(fontsize=8, loc="upper right")
+    fig.suptitle("Speed against accuracy (lower left is better). Stars: peer presets; black-edged: bumplab's "
+                 "defaults; dashed: the Pareto front", fontsize=12)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    fig.savefig(args.out, dpi=100)
     print("wrote", args.out)
 
 
@@ -139,26 +175,34 @@ def triangles(args):
         t, e, _ = hit[0]
         ax.axvline(t, color="#555555", linestyle=":", linewidth=1)
         ax.scatter([t], [e], s=220, facecolors="none", edgecolors="red", linewidths=2, zorder=6)
-        ax.annotate(text, (t, e), xytext=(10, 25), textcoords="offset points", fontsize=9, color="red",
+        ax.annotate(text, (t, e), xytext=(-20, 45), textcoords="offset points", fontsize=9, color="red",
                     arrowprops=dict(arrowstyle="->", color="red"))
 
     smooth = [r for r in rows if r["map"] == "none"]
     for method in ("flat", "gouraud", "phong"):
         pts = curve(left, smooth, method, method)
         if method == "phong":
-            mark(left, pts, args.chosen_level, "chosen: level %d\n(chord error < 0.5 px)" % args.chosen_level)
+            mark(left, pts, args.chosen_level, "chosen: level %d\n(chord error < 0.5 px%s)"
+                 % (args.chosen_level, ";\n%s across the views" % args.chosen_range if args.chosen_range else ""))
     left.set_title("Smooth teapot, against the exact surface")
     bumpy = [r for r in rows if r["map"] == args.bumpy_map and abs(r["depth_scale"] - args.bumpy_depth) < 1e-6
              and not r["preset"] and r["method"] in ("displaced", "normal", "phong")]
     pts = curve(right, bumpy, "displaced", "displaced (true geometry)")
     curve(right, [r for r in bumpy if r["frame"] in ("", "general")], "normal", "normal mapping (general frame)")
+    rule = "displaced, quads < 0.5 px: level %d%s" % (
+        args.chosen_displaced, " (%s across the views)" % args.displaced_range if args.displaced_range else "")
     if args.chosen_displaced in [p[2] for p in pts]:
-        mark(right, pts, args.chosen_displaced,
-             "chosen: level %d\n(quads < 0.5 px)" % args.chosen_displaced)
+        mark(right, pts, args.chosen_displaced, "chosen: " + rule)
     elif pts:
-        right.annotate("rule's level %d: at or past the reference" % args.chosen_displaced, xy=(0.02, 0.03),
-                       xycoords="axes fraction", fontsize=9, color="red")
-    right.set_title("Bumpy teapot (%s, depth scale %.2f), against displaced at the reference level"
+        right.annotate("chosen: " + rule + "\nbeyond the levels measured here (the reference's own level is the "
+                       "limit)", xy=(0.02, 0.03), xycoords="axes fraction", fontsize=9, color="red")
+    for t, e, level in pts:
+        right.annotate("L%d" % level, (t, e), xytext=(4, 4), textcoords="offset points", fontsize=7)
+    phong = [r for r in bumpy if r["method"] == "phong"]
+    if phong:
+        right.axhline(phong[0]["rmse"], color=style("phong")[0], linestyle=":", linewidth=1,
+                      label="phong, no bumps (level %d)" % phong[0]["level"])
+    right.set_title("Bumpy teapot (%s, depth %.2f), against the displaced reference"
                     % (args.bumpy_map, args.bumpy_depth))
     for ax in (left, right):
         ax.set_xscale("log")
@@ -175,11 +219,14 @@ def triangles(args):
 def stability(args):
     # Each sweep-*.csv (from `bumplab stability`): sweep, method, x, label, value, nonfinite, bound,
     # x_label, y_label, title. One panel per sweep.
+    order = ["view-plane", "view-teapot", "light", "specular-leak", "depth", "layers", "level", "poles",
+             "frame", "maps"]
+    names = [n[6:-4] for n in os.listdir(args.dir) if n.startswith("sweep-") and n.endswith(".csv")]
+    names.sort(key=lambda n: (order.index(n) if n in order else len(order), n))
     sweeps = {}
-    for name in sorted(os.listdir(args.dir)):
-        if name.startswith("sweep-") and name.endswith(".csv"):
-            with open(os.path.join(args.dir, name), newline="") as f:
-                sweeps[name[6:-4]] = list(csv.DictReader(f))
+    for name in names:
+        with open(os.path.join(args.dir, "sweep-%s.csv" % name), newline="") as f:
+            sweeps[name] = list(csv.DictReader(f))
     if not sweeps:
         sys.exit("charts.py: no sweep-*.csv in " + args.dir)
     cols = 3
@@ -210,6 +257,11 @@ def stability(args):
             ax.set_xlim(min(t[0] for t in ticks) - 0.5, max(t[0] for t in ticks) + 0.5)
         elif name == "layers" or name == "level":
             ax.set_xscale("log", base=2)
+        elif name == "depth":
+            ax.set_xscale("symlog", linthresh=0.05)  # the small scales, where methods part, get room
+            ax.set_xlim(left=0)
+        if name == "specular-leak":
+            ax.set_ylim(bottom=0, top=max(0.05, max(float(r["value"]) for r in rows) * 1.2))
         ax.set_xlabel(rows[0]["x_label"])
         ax.set_ylabel(rows[0]["y_label"])
         ax.set_title(rows[0]["title"], fontsize=10)
@@ -217,8 +269,8 @@ def stability(args):
         ax.legend(fontsize=7, ncol=2)
     for ax in list(axes.flat)[len(sweeps):]:
         ax.axis("off")
-    fig.suptitle("Where methods break (red x: NaN or Inf pixels; dashed red: the stated error bound)", fontsize=12)
-    fig.tight_layout()
+    fig.suptitle("Where methods break (red x: NaN or Inf pixels; dashed red: the stated error bound)", fontsize=13)
+    fig.tight_layout(rect=(0, 0, 1, 0.975))
     out = os.path.join(args.dir, "stability.png")
     fig.savefig(out, dpi=100)
     print("wrote", out)
@@ -244,6 +296,8 @@ def main():
     n.add_argument("out")
     n.add_argument("--chosen-level", type=int, required=True)
     n.add_argument("--chosen-displaced", type=int, required=True)
+    n.add_argument("--chosen-range", default="")
+    n.add_argument("--displaced-range", default="")
     n.add_argument("--bumpy-map", default="bricks")
     n.add_argument("--bumpy-depth", type=float, default=0.08)
     s = sub.add_parser("stability")

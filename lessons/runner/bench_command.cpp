@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -313,8 +314,8 @@ std::string writeReport(const ReportInput& in) {
   r << "- Context: " << in.context << ".\n";
   r << "- Time: per view, the median of " << roundsFor(m)
     << " frames taken in interleaved rounds (one frame of every setting of a map and depth per round, after a "
-       "warm-up frame each, so that load from other processes falls on all settings alike; settings over 1.5 s "
-       "in total stop at 3 frames), at "
+       "warm-up frame each, so that load from other processes falls on all settings alike; settings that have "
+       "spent 1.5 s stop after 3 frames, or after 1 frame of over a second), at "
     << m.width << "x" << m.height << " with 1 sample per pixel, then averaged over the views; measured with **"
     << in.timer << "** (" << in.timerNote
     << "). On a software rasteriser only ratios between methods in this run mean anything.\n";
@@ -498,14 +499,15 @@ struct Progress {
 // One group's rows: errors view by view, then time in interleaved rounds (one frame of each
 // setting per round), so that load from other processes shifts every setting alike instead of
 // landing on whichever setting ran while it lasted.
-std::vector<Row> measureGroup(Renderer& renderer, FrameTimer& timer, const Mode& mode, const Group& g,
-                              const std::vector<FloatImage>& references, Progress& progress) {
+std::vector<Row> measureGroup(const std::function<Renderer*()>& restart, FrameTimer& timer, const Mode& mode,
+                              const Group& g, const std::vector<FloatImage>& references, Progress& progress) {
   std::vector<Row> rows;
   for (const Config& c : g.configs) rows.push_back({c, g.map, g.depth});
-  RenderTarget target(mode.width, mode.height);
-  RenderTarget samples(mode.width * mode.supersample, mode.height * mode.supersample);
   const int rounds = roundsFor(mode);
   for (size_t i = 0; i < mode.views.size(); ++i) {
+    Renderer& renderer = *restart();
+    RenderTarget target(mode.width, mode.height);
+    RenderTarget samples(mode.width * mode.supersample, mode.height * mode.supersample);
     std::vector<Scene> scenes;
     for (Row& row : rows) {
       scenes.push_back(sceneFor(row.config, g.map, g.depth, kViews[mode.views[i]]));
@@ -521,10 +523,12 @@ std::vector<Row> measureGroup(Renderer& renderer, FrameTimer& timer, const Mode&
     for (size_t k = 0; k < rows.size(); ++k) renderer.draw(scenes[k], target);  // warm-up
     for (int round = 0; round < rounds; ++round)
       for (size_t k = 0; k < rows.size(); ++k) {
-        // Slow settings (the displaced surface at fine levels) stop after three frames.
+        // Slow settings (the displaced surface at fine levels) stop once they have spent 1.5 s:
+        // after three frames, or after one that alone took a second (a hundred times the others,
+        // so its noise does not matter).
         double spent = 0;
         for (double t : ms[k]) spent += t;
-        if (ms[k].size() >= 3 && spent > 1500.0) continue;
+        if (spent > 1500.0 && (ms[k].size() >= 3 || ms[k].front() > 1000.0)) continue;
         ms[k].push_back(timer.frameMs(renderer, scenes[k], target));
       }
     for (size_t k = 0; k < rows.size(); ++k) rows[k].ms += median(ms[k]);
@@ -560,8 +564,8 @@ int runBench(const BenchOptions& o) {
   returnLargeBuffersToTheSystem();
   const std::filesystem::path out = o.out;
   std::filesystem::create_directories(out);
-  // A fresh context and renderer for each group of rows: llvmpipe's memory otherwise grows by
-  // some 200 MiB a group over a full run (shader variants, binning memory), past 1 GiB.
+  // A fresh context and renderer for each view of each group: llvmpipe's memory otherwise grows
+  // by 100 to 200 MiB a view while many parallax settings are drawn, past 1 GiB in a full run.
   std::unique_ptr<GlContext> context;
   std::unique_ptr<Renderer> fresh;
   FrameTimer timer;
@@ -605,17 +609,16 @@ int runBench(const BenchOptions& o) {
   std::vector<Row> rows;
   Progress progress{started, total};
   for (const Group& g : plan.groups) {
-    if (&g != &plan.groups.front()) renderer = restart();
     std::vector<FloatImage> references;
     const auto refStart = Clock::now();
     for (int v : mode.views) {
       Scene ref = sceneFor({Method::Displaced, ""}, g.map, g.depth, kViews[v]);
       ref.level = g.map == "none" ? mode.smoothReferenceLevel : mode.referenceLevel;
-      references.push_back(cache.get(*renderer, ref, mode.width, mode.height, mode.supersample));
+      references.push_back(cache.get(*fresh, ref, mode.width, mode.height, mode.supersample));
     }
     std::fprintf(stderr, "references: %s, depth %.2f (%.1f s)\n", g.map.c_str(), g.depth,
                  std::chrono::duration<double>(Clock::now() - refStart).count());
-    for (Row& row : measureGroup(*renderer, timer, mode, g, references, progress)) rows.push_back(std::move(row));
+    for (Row& row : measureGroup(restart, timer, mode, g, references, progress)) rows.push_back(std::move(row));
   }
 
   CsvTable csv({"method", "preset", "map", "depth_scale", "layers", "refine", "level", "frame", "resolution",

@@ -34,8 +34,9 @@ struct StabilitySetup {
 };
 
 // One measurement: `value` is the error against the displaced reference (RMSE over the pixels
-// either image covers, so that a plane seen edge-on is not diluted by background), or for the
-// specular-leak sweep the largest specular value on the surface.
+// both images cover fully: a plane seen edge-on is not diluted by background, and silhouettes,
+// which no parallax method can move, are the bench's to measure), or for the specular-leak
+// sweep the largest specular value on the surface.
 struct StabilitySample {
   std::string method;  // a method key, or key-frame for the frame sweep
   double x;            // the swept value (for categories: their index)
@@ -49,7 +50,7 @@ class StabilitySweeps {
   StabilitySweeps(Renderer& renderer, ReferenceCache& cache, StabilitySetup setup)
       : renderer_(renderer), cache_(cache), setup_(setup) {}
   // The flat patch (Model::Plane) or the teapot seen at these angles from the normal (the
-  // teapot: from the lid's axis), bricks at the default depth.
+  // teapot: from the lid's axis), the dent map at depth 0.2.
   std::vector<StabilitySample> viewAngle(Model model, const std::vector<float>& degrees, std::span<const Method> methods);
   // The plane at 45 degrees, a distant light at these elevations above the surface (negative: below).
   std::vector<StabilitySample> lightAngle(const std::vector<float>& elevations, std::span<const Method> methods);
@@ -64,7 +65,8 @@ class StabilitySweeps {
   std::vector<StabilitySample> poles(std::span<const Method> methods);
   // Normal mapping, orthonormal against general frame, on stretched patches (stones, one tile).
   std::vector<StabilitySample> frames(const std::vector<float>& azimuths);
-  // The bump map against bad_blue (blue < 128); the bricks DirectX map read right and as OpenGL.
+  // bad_blue (blue < 128) against the bump map it was made from; the bricks DirectX map read
+  // right and read as OpenGL against the OpenGL map: the error each broken map adds.
   std::vector<StabilitySample> brokenMaps(std::span<const Method> methods);
 
  private:
@@ -82,13 +84,16 @@ class StabilitySweeps {
   StabilitySetup setup_;
 };
 
-// RMSE over the pixels either image covers (alpha > 0), through the shared metric.
-double coveredRmse(const FloatImage& a, const FloatImage& b);
+// RMSE over the pixels both images cover fully (alpha 1), through the shared metric.
+double interiorRmse(const FloatImage& a, const FloatImage& b);
 
 // The stated bounds and each method's declared valid range on the plane's view-angle sweep:
-// within kViewErrorBound from 0 degrees up to maxViewAngle. The report checks them against the
-// measurement; the tests assert them.
-inline constexpr double kViewErrorBound = 0.06;  // RMSE over the covered pixels, linear RGB
+// within kErrorBound from 0 degrees up to maxViewAngle (dent map, depth 0.2). The report checks
+// them against the measurement; the tests assert them. Phong draws no bumps: it has no range.
+inline constexpr double kErrorBound = 0.01;  // RMSE inside the silhouette, linear RGB
+// The teapot's sweeps: its mesh at the chosen level already differs from the exact surface by
+// about 0.005 at depth 0, and its references are coarser, so twice the plane's bound.
+inline constexpr double kTeapotErrorBound = 0.02;
 struct ValidRange {
   Method method;
   float maxViewAngleDeg;
