@@ -431,16 +431,18 @@ void OverlayPass::draw(Renderer& renderer, const Scene& scene, const RenderTarge
     gpu_.reset(new Gpu{ShaderProgram({{GL_VERTEX_SHADER, dir / "overlay.vert"}, {GL_FRAGMENT_SHADER, dir / "overlay.frag"}}), {}, {}, {}});
   }
   const OrbitCamera& c = scene.camera;
-  const MeshLayerKey key{scene.model, scene.level, o.frameDensity, target.height(), o.tangentFrames, o.wireframe,
+  // Over the displaced surface, the frames and wireframe are the smooth mesh's (at most kMaxMeshLevel).
+  const int level = std::min(renderer.levelFor(scene, target.width(), target.height()), kMaxMeshLevel);
+  const MeshLayerKey key{scene.model, level, o.frameDensity, target.height(), o.tangentFrames, o.wireframe,
                          scene.mistakes.modelMatrixNormals, scene.mistakes.dropHandedness, scene.scale,
                          c.azimuthDeg, c.elevationDeg, c.distance, c.fovYDeg, c.target};
   if (gpu_->meshKey != key) {
     OverlayGeometry g;
     Builder b(c, target.height(), g);
-    const Mesh& mesh = renderer.cpuMesh(scene.model, scene.level);
+    const Mesh& mesh = renderer.cpuMesh(scene.model, level);
     const ModelTransform model(scene);
     if (o.wireframe) addWireframe(b, mesh, model);
-    if (o.tangentFrames) addTangentFrames(b, mesh, model, scene.level, o.frameDensity, scene.mistakes.dropHandedness);
+    if (o.tangentFrames) addTangentFrames(b, mesh, model, level, o.frameDensity, scene.mistakes.dropHandedness);
     gpu_->meshLayer.upload(g);
     gpu_->meshKey = key;
   }

@@ -285,9 +285,14 @@ glm::mat3 orthonormalInverseTBN(glm::vec3 T, glm::vec3 B, glm::vec3 N, bool skip
   return glm::transpose(glm::mat3(Tn / l, Bn / l, N));
 }
 
-int layersForView(const BumpSettings& b, glm::vec3 N, glm::vec3 V) {
+// shaders/layer_march.glsl's layerCount: by view angle, capped at the pixels the offset crosses.
+int layerCount(const BumpSettings& b, glm::vec3 N, glm::vec3 V, glm::vec2 shift, glm::vec2 dx, glm::vec2 dy) {
   const float a = std::clamp(glm::dot(N, V), 0.0f, 1.0f);
-  return int(float(b.maxLayers) + (float(b.minLayers) - float(b.maxLayers)) * a);  // GLSL mix, then int()
+  const int byAngle = int(float(b.maxLayers) + (float(b.minLayers) - float(b.maxLayers)) * a);  // GLSL mix, then int()
+  const float det = dx.x * dy.y - dx.y * dy.x;
+  if (b.pixelsPerLayer <= 0.0f || std::abs(det) < 1e-12f) return byAngle;
+  const glm::vec2 pixels = glm::vec2(dy.y * shift.x - dy.x * shift.y, dx.x * shift.y - dx.y * shift.x) / det;
+  return std::min(byAngle, std::max(int(std::ceil(glm::length(pixels) / b.pixelsPerLayer)), 2));
 }
 
 // Fills the vectors and their dot products. Nd: normal of the diffuse term, Ns: of the specular.
@@ -384,7 +389,7 @@ void probeBump(ProbeResult& r, const Scene& s, const BumpTextures& textures, con
       break;
     }
     case Method::Pom: {
-      const int layers = layersForView(s.bumps, N, r.V);
+      const int layers = layerCount(s.bumps, N, r.V, shift, dx, dy);
       const auto h = px.linearSearch(b.st, shift, layers);
       const float after = px.depthAt(h.st) - h.depth, before = px.depthAt(h.previousSt) - h.previousDepth;
       const float w = before - after > 1e-6f ? before / (before - after) : 1.0f;
@@ -396,7 +401,7 @@ void probeBump(ProbeResult& r, const Scene& s, const BumpTextures& textures, con
       break;
     }
     case Method::Relief: {
-      const int layers = layersForView(s.bumps, N, r.V);
+      const int layers = layerCount(s.bumps, N, r.V, shift, dx, dy);
       const auto h = px.linearSearch(b.st, shift, layers);
       glm::vec2 above = h.previousSt, below = h.st;
       float aboveDepth = h.previousDepth, belowDepth = h.depth;
@@ -443,7 +448,8 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
   ProbeResult r;
   r.pixel = pixel;
   r.method = s.method;
-  const Mesh& mesh = renderer.cpuMesh(s.model, s.level);
+  // The displaced surface is probed on its smooth mesh (below), which stops at kMaxMeshLevel.
+  const Mesh& mesh = renderer.cpuMesh(s.model, std::min(renderer.levelFor(s, width, height), kMaxMeshLevel));
   const ModelTransform model(s);
   const std::optional<PixelHit> hit = castPixelRay(mesh, s.camera, width, height, pixel.x, pixel.y, model.model);
   if (!hit) return r;

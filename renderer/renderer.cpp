@@ -1,5 +1,7 @@
 #include "renderer/renderer.h"
 
+#include "renderer/tessellation_level.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -10,8 +12,6 @@ namespace bumplab {
 
 // Assumed for user maps unless --map-strength says otherwise.
 constexpr float kUserMapStrength = 0.02f;
-// Meshes kept in memory; the displaced surface, evaluated on the GPU, goes up to kMaxLevel.
-constexpr int kMaxMeshLevel = 128;
 
 Renderer::Renderer(std::filesystem::path dataDir)
     : dataDir_(std::move(dataDir)),
@@ -35,8 +35,26 @@ Renderer::Geometry& Renderer::geometry(Model model, int level) {
 
 const Mesh& Renderer::cpuMesh(Model model, int level) { return geometry(model, level).cpu; }
 
-std::size_t Renderer::triangleCount(const Scene& scene) {
-  return bumplab::triangleCount(surface(scene.model), scene.level);
+std::size_t Renderer::triangleCount(const Scene& scene, int width, int height) {
+  return bumplab::triangleCount(surface(scene.model), levelFor(scene, width, height));
+}
+
+int Renderer::levelFor(const Scene& scene, int width, int height) {
+  if (scene.level != kAutoLevel) return scene.level;
+  const bool displaced = scene.method == Method::Displaced;
+  int texelsPerPatch = 0;
+  if (displaced) {
+    const BumpTextures& t = maps(scene.bumps);
+    texelsPerPatch = int(std::lround(float(t.depthSize) * (scene.bumps.tiles > 0.0f ? scene.bumps.tiles : t.tiles)));
+  }
+  const OrbitCamera& c = scene.camera;
+  const LevelKey key{scene.model, texelsPerPatch, width, height, c.azimuthDeg, c.elevationDeg, c.distance,
+                     c.fovYDeg, c.target.x, c.target.y, c.target.z, c.shiftX};
+  if (key == lastLevelKey_) return lastLevel_;
+  lastLevelKey_ = key;
+  lastLevel_ = displaced ? chooseDisplacedLevel(surface(scene.model), c, width, height, texelsPerPatch)
+                         : chooseLevel(surface(scene.model), c, width, height);
+  return lastLevel_;
 }
 
 void Renderer::drawPatchesOnGpu(const ShaderProgram& p, Model model, int level) {
@@ -140,6 +158,7 @@ void Renderer::bindMaps(const ShaderProgram& p, const BumpSettings& b) {
   p.set("minLayers", b.minLayers);
   p.set("maxLayers", b.maxLayers);
   p.set("refineSteps", b.refineSteps);
+  p.set("pixelsPerLayer", b.pixelsPerLayer);
   p.set("debugView", int(b.view));
 }
 
@@ -186,10 +205,11 @@ void Renderer::draw(const Scene& scene, RenderTarget& target) {
   p.use();
   setUniforms(p, scene, float(target.width()) / float(target.height()));
   if (usesMaps(scene.method)) bindMaps(p, scene.bumps);
+  const int level = levelFor(scene, target.width(), target.height());
   if (scene.method == Method::Displaced)
-    drawPatchesOnGpu(p, scene.model, scene.level);
+    drawPatchesOnGpu(p, scene.model, level);
   else
-    geometry(scene.model, scene.level).gpu->draw();
+    geometry(scene.model, level).gpu->draw();
   overlays_.draw(*this, scene, target);
   glUseProgram(0);
   glFrontFace(GL_CCW);

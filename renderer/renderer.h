@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <tuple>
 #include <utility>
 
 namespace bumplab {
@@ -20,7 +21,9 @@ class Renderer {
   explicit Renderer(std::filesystem::path dataDir);
 
   void draw(const Scene& scene, RenderTarget& target);
-  std::size_t triangleCount(const Scene& scene);
+  std::size_t triangleCount(const Scene& scene, int width, int height);
+  // The scene's level, or for kAutoLevel the one chosen for its view at this image size.
+  int levelFor(const Scene& scene, int width, int height);
   const Mesh& cpuMesh(Model model, int level);  // the exact mesh drawn, for probes and tests
   // Recompiles every program built so far from the files as they are now. A program that fails
   // keeps its previous version running; the returned text holds the failures' logs (empty: all
@@ -43,6 +46,11 @@ class Renderer {
   const BezierSurface& surface(Model model) const { return model == Model::Teapot ? teapot_ : plane_; }
   // The displaced surface is evaluated on the GPU from its control points (shaders/bezier_patch.glsl).
   void drawPatchesOnGpu(const ShaderProgram& p, Model model, int level);
+
+  // The last automatic choice, so that a still scene does not measure its chord error each frame.
+  using LevelKey = std::tuple<Model, int, int, int, float, float, float, float, float, float, float, float>;
+  LevelKey lastLevelKey_{};
+  int lastLevel_ = 0;
 
   std::filesystem::path dataDir_;
   BezierSurface teapot_, plane_;

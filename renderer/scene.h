@@ -32,8 +32,11 @@ std::string_view debugViewKey(DebugView v);
 std::optional<DebugView> parseDebugView(std::string_view key);
 std::string debugViewKeyList();
 
-inline constexpr int kMaxLevel = 1024;  // tessellation levels 1..kMaxLevel
-inline constexpr int kDefaultLevel = 8;  // 32 patches x 8 x 8 quads: 4 032 triangles
+inline constexpr int kMaxLevel = 1024;     // tessellation levels 1..kMaxLevel
+inline constexpr int kMaxMeshLevel = 128;  // meshes kept in memory; displaced goes finer, on the GPU
+// Level 0: chosen for the view and the image size (renderer/tessellation_level.h): the fewest
+// quads whose chord error stays under half a pixel.
+inline constexpr int kAutoLevel = 0;
 
 // The maps and the parameters of the bump methods.
 struct BumpSettings {
@@ -45,6 +48,10 @@ struct BumpSettings {
   float tiles = 0.0f;            // map repeats per patch (0: the set's own)
   float depthScale = 0.08f;      // s, world units: P' = P - s*d*N
   int minLayers = 8, maxLayers = 32;
+  // POM and relief: besides the view angle, no more layers than the offset crosses pixels on
+  // screen, one layer per this many pixels (0: by view angle alone, as Tatarchuk 2006). Half a
+  // pixel: the ray sampled at twice the pixel rate, the bench's measured balance.
+  float pixelsPerLayer = 0.5f;
   int refineSteps = 5;
   TbnFrame frame = TbnFrame::General;
   bool bumpSpecular = true;      // --bumps all (true) or diffuse (false)
@@ -79,7 +86,7 @@ struct Overlays {
 struct Scene {
   Method method = Method::Phong;
   Model model = Model::Teapot;
-  int level = kDefaultLevel;
+  int level = kAutoLevel;  // N x N quads per patch, or kAutoLevel
   LightingTerms terms;
   OrbitCamera camera;
   Light light;

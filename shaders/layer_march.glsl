@@ -5,6 +5,24 @@
 
 const int kLayerLimit = 256;
 
+uniform int minLayers;
+uniform float pixelsPerLayer;
+
+// How many layers POM and relief march. Tatarchuk (2006) picks them by the view angle: few looking
+// straight on, many at grazing angles. But a layer step shorter than a pixel on screen changes no
+// pixel, so the count is also capped at the pixels the whole offset crosses (one layer per
+// `pixelsPerLayer` of them; 0 turns the cap off). The pixels crossed are the offset `shift`
+// carried back to the screen through the inverse of the pixel's st Jacobian [dx dy]. Far away or
+// looking straight on, the offset is a pixel or two long and two layers do.
+int layerCount(vec3 N, vec3 V, vec2 shift, vec2 dx, vec2 dy) {
+    int byAngle = int(mix(float(maxLayers), float(minLayers), clamp(dot(N, V), 0.0, 1.0)));
+    float det = dx.x * dy.y - dx.y * dy.x;
+    if (pixelsPerLayer <= 0.0 || abs(det) < 1e-12) return byAngle;
+    vec2 pixels = vec2(dy.y * shift.x - dy.x * shift.y, dx.x * shift.y - dx.y * shift.x) / det;
+    int byFootprint = max(int(ceil(length(pixels) / pixelsPerLayer)), 2);
+    return min(byAngle, byFootprint);
+}
+
 struct RayHit {
     vec2 st;            // where the ray first passes under the depth map
     float depth;        // the ray's depth there

@@ -1,12 +1,12 @@
 #version 330 core
 // Parallax occlusion mapping (Tatarchuk 2006): steep parallax with the layer count chosen by the
-// view angle (few layers looking straight on, many at grazing angles), then the crossing point
-// interpolated linearly between the last layer above the depth map and the first one below it.
+// view angle (few layers looking straight on, many at grazing angles) and capped at the pixels
+// the offset crosses on screen (layer_march.glsl), then the crossing point interpolated linearly
+// between the last layer above the depth map and the first one below it.
 #include "bump_lighting.glsl"
 #include "tangent_space.glsl"
 #include "layer_march.glsl"
 
-uniform int minLayers;
 uniform bool selfShadowOn;
 out vec4 fragColour;
 
@@ -14,7 +14,7 @@ void main() {
     SurfacePixel s = surfacePixel();
     vec2 dx = dFdx(s.st), dy = dFdy(s.st);
     vec2 shift = -depthScale * s.Vt.xy / max(s.Vt.z, 1e-4);
-    int layers = int(mix(float(maxLayers), float(minLayers), clamp(dot(s.N, s.V), 0.0, 1.0)));
+    int layers = layerCount(s.N, s.V, shift, dx, dy);
     RayHit hit = linearSearch(s.st, shift, layers, dx, dy);
     // Where the ray crosses the map between the two layers, the map taken as linear there.
     float after = depthAt(hit.st, dx, dy) - hit.depth;                    // <= 0: map above the ray

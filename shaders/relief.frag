@@ -6,7 +6,6 @@
 #include "tangent_space.glsl"
 #include "layer_march.glsl"
 
-uniform int minLayers;
 uniform int refineSteps;
 uniform bool selfShadowOn;
 out vec4 fragColour;
@@ -15,7 +14,7 @@ void main() {
     SurfacePixel s = surfacePixel();
     vec2 dx = dFdx(s.st), dy = dFdy(s.st);
     vec2 shift = -depthScale * s.Vt.xy / max(s.Vt.z, 1e-4);
-    int layers = int(mix(float(maxLayers), float(minLayers), clamp(dot(s.N, s.V), 0.0, 1.0)));
+    int layers = layerCount(s.N, s.V, shift, dx, dy);
     RayHit hit = linearSearch(s.st, shift, layers, dx, dy);
     vec2 above = hit.previousSt, below = hit.st;
     float aboveDepth = hit.previousDepth, belowDepth = hit.depth;

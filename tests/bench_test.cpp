@@ -1,7 +1,6 @@
 // `bumplab bench`: the files a run writes and their shape, and the helpers it is built on (the
-// level a view needs, the CSV writer, the reference cache).
+// CSV writer, the reference cache).
 #include "lessons/runner/measure_support.h"
-#include "renderer/teapot.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -80,51 +79,6 @@ TEST(Bench, BadArgumentsGiveOneLine) {
     EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << " -> " << r.output;
   }
-}
-
-class LevelChoice : public ::testing::Test {
- protected:
-  BezierSurface teapot = loadTeapot(test::sourceDir() / "media" / "utah-teapot.txt");
-  OrbitCamera camera;
-};
-
-TEST_F(LevelChoice, ChordErrorFallsAsTheLevelRises) {
-  double previous = 1e30;
-  for (int level : {1, 2, 4, 8, 16, 32}) {
-    const double e = chordErrorPixels(teapot, level, camera, 480, 270);
-    EXPECT_LT(e, previous) << level;
-    previous = e;
-  }
-  // Quadratic convergence: doubling the level quarters the chord (roughly).
-  const double ratio = chordErrorPixels(teapot, 8, camera, 480, 270) / chordErrorPixels(teapot, 16, camera, 480, 270);
-  EXPECT_GT(ratio, 3.0);
-  EXPECT_LT(ratio, 5.0);
-}
-
-TEST_F(LevelChoice, IsTheSmallestLevelUnderHalfAPixel) {
-  const int level = chooseLevel(teapot, camera, 480, 270);
-  EXPECT_LT(chordErrorPixels(teapot, level, camera, 480, 270), kChordBoundPixels);
-  EXPECT_GE(chordErrorPixels(teapot, level - 1, camera, 480, 270), kChordBoundPixels);
-  EXPECT_GE(level, 8);
-  EXPECT_LE(level, 32);
-}
-
-TEST_F(LevelChoice, GrowsWithResolutionAndNearness) {
-  const int small = chooseLevel(teapot, camera, 320, 180), large = chooseLevel(teapot, camera, 1920, 1080);
-  EXPECT_LT(small, large);
-  OrbitCamera near = camera;
-  near.distance = 4.0f;
-  EXPECT_GT(chooseLevel(teapot, near, 320, 180), small);
-  // The flat patch is exactly bilinear: one quad has no chord error.
-  EXPECT_EQ(chooseLevel(planeSurface(), camera, 1920, 1080), 1);
-}
-
-TEST_F(LevelChoice, DisplacedNeedsMicropolygonsCappedAtTheMap) {
-  const int smooth = chooseLevel(teapot, camera, 480, 270);
-  const int displaced = chooseDisplacedLevel(teapot, camera, 480, 270, 1024);
-  EXPECT_GT(displaced, 4 * smooth);
-  EXPECT_LE(displaced, 1024);
-  EXPECT_EQ(chooseDisplacedLevel(teapot, camera, 3840, 2160, 256), 256);  // the map's texels cap it
 }
 
 TEST(CsvTable, QuotesOnlyWhatNeedsIt) {

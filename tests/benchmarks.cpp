@@ -42,15 +42,17 @@ void BM_Frame(benchmark::State& state) {
     f.renderer.draw(scene, f.target);
     glFinish();
   }
-  state.counters["triangles"] = double(f.renderer.triangleCount(scene));
+  state.counters["triangles"] = double(f.renderer.triangleCount(scene, f.target.width(), f.target.height()));
 }
-// Every method on the default mesh; displaced, the true surface, at the level a 1280x720 view of
-// the whole teapot needs (see the README's measurement of where its image stops changing).
+// Every method at level 8 (4 032 triangles) and at the level the default 1280x720 view chooses
+// (kAutoLevel: chord error under half a pixel); displaced, the true surface, at the level a
+// 1280x720 view of the whole teapot needs (see the README's measurement of where its image stops
+// changing).
 BENCHMARK(BM_Frame)
     ->ArgsProduct({{int(Method::Flat), int(Method::Gouraud), int(Method::Phong), int(Method::Blinn),
                     int(Method::Normal), int(Method::Parallax), int(Method::OffsetLimited),
                     int(Method::Steep), int(Method::Pom), int(Method::Relief)},
-                   {kDefaultLevel}})
+                   {8, kAutoLevel}})
     ->Args({int(Method::Displaced), 512})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);

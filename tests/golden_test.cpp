@@ -26,6 +26,7 @@ TEST(Golden, EveryMethodAndTermCombination) {
     for (const TermCase& t : kTermCases) {
       Scene scene;
       scene.method = m;
+      scene.level = 8;  // fixed: the goldens do not follow changes to the automatic choice
       scene.terms = t.terms;
       renderer.draw(scene, target);
       std::string name = std::string(methodKey(m)) + "-" + t.name;

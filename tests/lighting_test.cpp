@@ -86,7 +86,7 @@ TEST_F(LightingTest, NoTermsIsBlack) {
 // Probes a grid of interior pixels and compares each with the CPU's evaluation.
 void expectPixelsMatchCpu(LightingTest& t, Renderer& renderer, const Scene& scene,
                           const FloatImage& image, float tolerance) {
-  const Mesh& mesh = renderer.cpuMesh(scene.model, scene.level);
+  const Mesh& mesh = renderer.cpuMesh(scene.model, renderer.levelFor(scene, kWidth, kHeight));
   int probed = 0;
   float worst = 0.0f;
   for (int y = 4; y < kHeight; y += 7)

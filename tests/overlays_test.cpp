@@ -116,7 +116,7 @@ TEST_F(OverlaysTest, CachedGeometryFollowsTheCamera) {
 // The lid's knob and the bottom collapse to a point, where the frame comes from a neighbouring
 // parameter value: every overlay on, the probe right on the pole, for smooth and bump methods.
 TEST_F(OverlaysTest, NoNanOrInfAtTheDegeneratePoles) {
-  const Mesh& mesh = renderer.cpuMesh(Model::Teapot, kDefaultLevel);
+  const Mesh& mesh = renderer.cpuMesh(Model::Teapot, 8);
   glm::vec3 top(0.0f, -1e9f, 0.0f), bottom(0.0f, 1e9f, 0.0f);
   for (const Vertex& v : mesh.vertices)
     if (v.degenerate > 0.5f) {

@@ -59,7 +59,7 @@ def is_default(r, mesh_level):
         return False
     if r["method"] in ("normal", "parallax", "offset-limited"):
         return r["frame"] == "general"
-    return r["frame"] == "general" and r["layers"] in ("8-32", "32") and r["refine"] in ("", "5")
+    return r["frame"] == "general" and r["layers"] in ("8-32@0.5px", "32") and r["refine"] in ("", "5")
 
 
 MARCHING = ("steep", "pom", "relief")

@@ -87,15 +87,27 @@ struct Config {
   // Self-shadowing, off for the measured rows: the displaced reference casts no shadows and the
   // peers' tutorials have none. The defaults with it on are timed for the report only.
   bool shadows = false;
+  // POM and relief: a layer per this many pixels the offset crosses (BumpSettings::pixelsPerLayer;
+  // 0 for the peers, whose tutorials choose layers by view angle alone).
+  float pixelsPerLayer = BumpSettings{}.pixelsPerLayer;
 };
 
 bool marches(Method m) { return m == Method::Steep || m == Method::Pom || m == Method::Relief; }
 bool hasFrame(Method m) { return usesMaps(m) && m != Method::Displaced; }
+bool capsLayers(Method m) { return m == Method::Pom || m == Method::Relief; }
 
+// "8-32": by view angle; "8-32@0.5px": and at most one layer per half pixel the offset crosses.
 std::string layersText(const Config& c) {
   if (!marches(c.method)) return "";
-  if (c.method == Method::Steep || c.minLayers == c.maxLayers) return std::to_string(c.maxLayers);
-  return std::to_string(c.minLayers) + "-" + std::to_string(c.maxLayers);
+  std::string t = c.method == Method::Steep || c.minLayers == c.maxLayers
+                      ? std::to_string(c.maxLayers)
+                      : std::to_string(c.minLayers) + "-" + std::to_string(c.maxLayers);
+  if (capsLayers(c.method) && c.pixelsPerLayer > 0.0f) {
+    char px[16];
+    std::snprintf(px, sizeof px, "@%gpx", double(c.pixelsPerLayer));
+    t += px;
+  }
+  return t;
 }
 
 std::string describe(const Config& c) {
@@ -120,9 +132,11 @@ struct Group {
 constexpr float kPeerDepth = 0.1f;  // the most widely taught tutorial's height scale
 
 std::vector<Config> peers(int level) {
-  return {{Method::Pom, "peer-pom-8-32", 8, 32, 0, level},
-          {Method::Pom, "peer-pom-48", 48, 48, 0, level},
-          {Method::Relief, "peer-relief-16-6", 16, 16, 6, level}};
+  std::vector<Config> v = {{Method::Pom, "peer-pom-8-32", 8, 32, 0, level},
+                           {Method::Pom, "peer-pom-48", 48, 48, 0, level},
+                           {Method::Relief, "peer-relief-16-6", 16, 16, 6, level}};
+  for (Config& c : v) c.pixelsPerLayer = 0.0f;
+  return v;
 }
 
 // bumplab's defaults for every method (BumpSettings), at the level the views need.
@@ -138,8 +152,11 @@ std::vector<Config> defaults(int level) {
 // Settings around the defaults: fewer linear steps with binary refinement, adaptive ranges.
 std::vector<Config> sweep(int level, bool full) {
   std::vector<Config> v = defaults(level);
-  auto add = [&](Method m, int lo, int hi, int refine = 0, TbnFrame f = TbnFrame::General) {
-    v.push_back({m, "", lo, hi, refine, level, f});
+  auto add = [&](Method m, int lo, int hi, int refine = 0, TbnFrame f = TbnFrame::General,
+                 float pixelsPerLayer = BumpSettings{}.pixelsPerLayer) {
+    Config c{m, "", lo, hi, refine, level, f};
+    c.pixelsPerLayer = pixelsPerLayer;
+    v.push_back(c);
   };
   using Triple = std::array<int, 3>;
   const std::vector<Triple> pom = full ? std::vector<Triple>{{4, 8, 0}, {4, 16, 0}, {16, 64, 0}} : std::vector<Triple>{{4, 16, 0}};
@@ -148,6 +165,13 @@ std::vector<Config> sweep(int level, bool full) {
            : std::vector<Triple>{{4, 8, 5}};
   for (auto [lo, hi, r] : pom) add(Method::Pom, lo, hi);
   for (auto [lo, hi, r] : relief) add(Method::Relief, lo, hi, r);
+  // The screen-footprint cap, looser (two pixels a layer) and off (by view angle alone).
+  add(Method::Pom, 8, 32, 0, TbnFrame::General, 1.0f);
+  add(Method::Relief, 4, 8, 5, TbnFrame::General, 1.0f);
+  if (full) {
+    for (float px : {0.0f, 0.25f, 2.0f}) add(Method::Pom, 8, 32, 0, TbnFrame::General, px);
+    add(Method::Relief, 8, 32, 5, TbnFrame::General, 0.0f);
+  }
   if (full) {
     for (int n : {8, 16, 64}) add(Method::Steep, n, n);
     add(Method::Parallax, 0, 0, 0, TbnFrame::Orthonormal);
@@ -194,7 +218,7 @@ Plan makePlan(const Mode& m, int meshLevel, int displacedLevel) {
                                         : full ? std::vector{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128}
                                                : std::vector{1, 2, 4, 8, 16, 32};
   for (Method method : {Method::Flat, Method::Gouraud, Method::Phong})
-    for (int l : ladder(smoothLevels, meshLevel, kMeshLevelLimit + 1)) smooth.configs.push_back({method, "", 0, 0, 0, l});
+    for (int l : ladder(smoothLevels, meshLevel, kMaxMeshLevel + 1)) smooth.configs.push_back({method, "", 0, 0, 0, l});
   p.groups.push_back(smooth);
   // At the peers' depth scale: the sweep, the peers, the displaced surface at coarser levels.
   for (const std::string& map : maps) {
@@ -221,7 +245,7 @@ Plan makePlan(const Mode& m, int meshLevel, int displacedLevel) {
     if (!full && map != p.bumpyMap) continue;
     Group g{map, BumpSettings{}.depthScale, defaults(meshLevel)};
     if (map == p.bumpyMap) {
-      for (int l : ladder(full ? std::vector{2, 4, 8, 16, 32, 64, 128} : std::vector{2, 32}, 0, kMeshLevelLimit + 1))
+      for (int l : ladder(full ? std::vector{2, 4, 8, 16, 32, 64, 128} : std::vector{2, 32}, 0, kMaxMeshLevel + 1))
         if (l != meshLevel) g.configs.push_back({Method::Normal, "", 0, 0, 0, l, TbnFrame::General, true});
       const std::vector<int> levels = full ? std::vector{8, 16, 32, 64, 128, 192, 256, 384} : std::vector{16, 64, 128};
       for (const Config& c : displacedLevels(ladder(levels, full ? displacedLevel : 0, m.referenceLevel)))
@@ -256,6 +280,7 @@ Scene sceneFor(const Config& c, const std::string& map, float depth, const Bench
   s.bumps.refineSteps = c.refine;
   s.bumps.frame = c.frame;
   s.bumps.selfShadow = c.shadows;
+  s.bumps.pixelsPerLayer = c.pixelsPerLayer;
   return s;
 }
 
@@ -437,7 +462,7 @@ std::string writeReport(const ReportInput& in) {
 
   r << "## Pareto fronts\n\n";
   r << "Per map and depth scale (errors against different references do not compare). ms above Phong = "
-       "shading cost. Defaults are BumpSettings' (layers 8-32 by view angle, 5 refinement steps, general frame).\n\n";
+       "shading cost. Defaults are BumpSettings' (layers 8-32 by view angle, for POM and relief capped at two per pixel the offset crosses, 5 refinement steps, general frame).\n\n";
   for (auto [map, depth] : groups) {
     std::vector<const Row*> inGroup;
     for (const Row& row : rows)
@@ -457,7 +482,8 @@ std::string writeReport(const ReportInput& in) {
       const BumpSettings b;
       const bool isDefault = c.preset.empty() && c.level == in.meshLevel && c.frame == b.frame && hasFrame(c.method) &&
                              (!marches(c.method) || (c.maxLayers == b.maxLayers && (c.method == Method::Steep || c.minLayers == b.minLayers))) &&
-                             (c.method != Method::Relief || c.refine == b.refineSteps);
+                             (c.method != Method::Relief || c.refine == b.refineSteps) &&
+                             (!capsLayers(c.method) || c.pixelsPerLayer == b.pixelsPerLayer);
       if (!isDefault) continue;
       double bestThere = d->rmse;
       for (const Row* o : inGroup)
@@ -517,7 +543,7 @@ std::vector<Row> measureGroup(const std::function<Renderer*()>& restart, FrameTi
       row.psnr += std::min(e.psnr, 99.0);  // identical images: +inf, kept finite for the mean
       row.ssim += e.ssim;
       row.nonFinite += e.nanOrInf;
-      row.triangles = renderer.triangleCount(scenes.back());
+      row.triangles = renderer.triangleCount(scenes.back(), mode.width, mode.height);
     }
     std::vector<std::vector<double>> ms(rows.size());
     for (size_t k = 0; k < rows.size(); ++k) renderer.draw(scenes[k], target);  // warm-up

@@ -233,8 +233,13 @@ const std::vector<SceneKey>& sceneKeys() {
          s.model = readChoice<Model>(c, n, parseModel, "model", "teapot|plane");
        },
        [](const Scene& s) { return std::string(modelKey(s.model)); }},
-      {"level", [](const Context& c, const toml::node& n, Scene& s) { s.level = readInteger(c, n, 1, kMaxLevel); },
-       [](const Scene& s) { return "level " + std::to_string(s.level); }},
+      {"level",
+       [](const Context& c, const toml::node& n, Scene& s) {
+         if (n.is_string() && n.as_string()->get() != "auto")
+           fail(c, n, "expected a whole number or \"auto\", got \"" + n.as_string()->get() + "\"");
+         s.level = n.is_string() ? kAutoLevel : readInteger(c, n, 1, kMaxLevel);
+       },
+       [](const Scene& s) { return s.level == kAutoLevel ? std::string("level auto") : "level " + std::to_string(s.level); }},
       {"terms", [](const Context& c, const toml::node& n, Scene& s) { s.terms = readTerms(c, n); },
        [](const Scene& s) { return termsText(s.terms); }},
       {"camera",
@@ -334,6 +339,12 @@ const std::vector<SceneKey>& sceneKeys() {
          return s.bumps.minLayers == s.bumps.maxLayers
                     ? std::to_string(s.bumps.maxLayers) + " layers"
                     : std::to_string(s.bumps.minLayers) + ".." + std::to_string(s.bumps.maxLayers) + " layers";
+       }},
+      {"pixels_per_layer",
+       [](const Context& c, const toml::node& n, Scene& s) { s.bumps.pixelsPerLayer = float(readNumber(c, n, 0.0, 64.0)); },
+       [](const Scene& s) {
+         return s.bumps.pixelsPerLayer > 0.0f ? "a layer per " + formatNumber(s.bumps.pixelsPerLayer) + " px"
+                                              : std::string("layers by view angle alone");
        }},
       {"refine", [](const Context& c, const toml::node& n, Scene& s) { s.bumps.refineSteps = readInteger(c, n, 0, 16); },
        [](const Scene& s) { return std::to_string(s.bumps.refineSteps) + " refinement steps"; }},

@@ -28,8 +28,11 @@ RenderTarget& LessonRenderer::target(int width, int height) {
 }
 
 FloatImage LessonRenderer::renderScene(Scene scene, int width, int height, int maxLevel, int supersample) {
-  if (maxLevel > 0) scene.level = std::min(scene.level, maxLevel);
   supersample = std::max(1, supersample);
+  const bool chosen = scene.level == kAutoLevel;
+  scene.level = renderer_.levelFor(scene, width * supersample, height * supersample);
+  if (maxLevel > 0) scene.level = std::min(scene.level, maxLevel);
+  levelsDrawn_.push_back({scene.level, chosen});
   if (scene.overlays.probe) {
     // Lesson probes are pixels of the 1280x720 lesson frame; the renderer wants this render's.
     const glm::vec2 p = glm::vec2(*scene.overlays.probe) + 0.5f;
@@ -112,6 +115,7 @@ FloatImage composeDifference(const FloatImage& a, const FloatImage& b, float gai
 
 FloatImage LessonRenderer::renderStep(const LessonStep& step, const std::string& heading,
                                       const StepRenderOptions& o) {
+  levelsDrawn_.clear();
   FloatImage image;
   int seam = -1;  // the column between the two pictures of a split or wipe
   if (!step.compare) {

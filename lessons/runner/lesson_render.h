@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace bumplab {
 
@@ -39,11 +40,19 @@ class LessonRenderer {
   FloatImage renderScene(Scene scene, int width, int height, int maxLevel = 0, int supersample = 1);
   FloatImage renderStep(const LessonStep& step, const std::string& heading, const StepRenderOptions& options);
   FloatImage renderStep(const Lesson& lesson, std::size_t index, const StepRenderOptions& options);
+  // The tessellation levels the last renderStep drew (one, or two for a comparison): a step's
+  // level "auto" is chosen for its view and size (renderer/tessellation_level.h).
+  struct LevelDrawn {
+    int level;
+    bool chosen;  // the scene said kAutoLevel
+  };
+  const std::vector<LevelDrawn>& levelsDrawn() const { return levelsDrawn_; }
 
  private:
   RenderTarget& target(int width, int height);
   Renderer& renderer_;
   std::map<std::pair<int, int>, std::unique_ptr<RenderTarget>> targets_;
+  std::vector<LevelDrawn> levelsDrawn_;
 };
 
 // --- composition on the CPU (exposed for tests) ---

@@ -5,6 +5,7 @@
 #include "renderer/gpu_timer.h"
 #include "renderer/image_metrics.h"
 #include "renderer/renderer.h"
+#include "renderer/tessellation_level.h"
 
 #include <filesystem>
 #include <memory>
@@ -67,26 +68,8 @@ class CsvTable {
 };
 std::string fixed(double value, int decimals);  // "nan" for NaN, "inf" for infinity
 
-// "No more than a scene needs": how far, in pixels on screen, the triangles of `level` stray from
-// the true surface: the largest distance between P at quad centres and edge midpoints and the
-// triangles' point there, projected for this camera and image size, over points in view.
-double chordErrorPixels(const BezierSurface& surface, int level, const OrbitCamera& camera, int width,
-                        int height);
-// The smallest level whose chord error is under boundPixels (half a pixel by default), at most
-// maxLevel. Chord error shrinks as 1/level^2, so a bisection finds it in a few evaluations.
-inline constexpr double kChordBoundPixels = 0.5;
-inline constexpr int kMeshLevelLimit = 128;  // the finest mesh the renderer keeps (renderer.cpp)
-int chooseLevel(const BezierSurface& surface, const OrbitCamera& camera, int width, int height,
-                double boundPixels = kChordBoundPixels, int maxLevel = kMeshLevelLimit);
-
-// The displaced surface carries the depth map's detail, which no chord bound on the smooth patch
-// sees: it needs quads no wider than boundPixels on screen (REYES's micropolygons; the reference
-// is supersampled, so half a pixel), but never more quads than the map has texels across a
-// patch, where finer quads read the same texels again.
-int chooseDisplacedLevel(const BezierSurface& surface, const OrbitCamera& camera, int width, int height,
-                         int texelsPerPatch, double boundPixels = kChordBoundPixels);
 // The level a scene needs at this image size (what `render --level auto` draws): the chord rule
-// for every method, the micropolygon rule for displaced (which alone goes past kMeshLevelLimit).
+// for every method, the micropolygon rule for displaced (which alone goes past kMaxMeshLevel).
 int autoLevel(Renderer& renderer, const Scene& scene, int width, int height);
 
 // Runs tools/charts.py with the system python (Debian's matplotlib); false when it failed, with

@@ -89,13 +89,16 @@ int renderLessonStep(const RenderOptions& o) {
   savePng8(o.out, image.width, image.height, 3, toRgb8(image).data());
   if (o.stats) {
     ImageStats s = measure(image);
+    Scene drawn = step.scene;
+    drawn.level = lessonRenderer.levelsDrawn().front().level;
+    const int level = drawn.level;
+    const std::size_t triangles = renderer.triangleCount(drawn, image.width, image.height);
     std::printf(
         "{\"lesson\": \"%s\", \"step\": %d, \"method\": \"%s\", \"model\": \"%s\", \"level\": %d, "
         "\"width\": %d, \"height\": %d, \"triangles\": %zu, \"nan\": %lld, \"inf\": %lld, "
         "\"coverage\": %.6f, \"frame_ms\": %.3f, \"context\": \"%s\"}\n",
         lesson.name().c_str(), o.step, std::string(methodKey(step.scene.method)).c_str(),
-        std::string(modelKey(step.scene.model)).c_str(), step.scene.level, image.width, image.height,
-        renderer.triangleCount(step.scene), static_cast<long long>(s.nanCount),
+        std::string(modelKey(step.scene.model)).c_str(), level, image.width, image.height, triangles, static_cast<long long>(s.nanCount),
         static_cast<long long>(s.infCount), s.coverage, ms, context->description().c_str());
   }
   return 0;
@@ -130,8 +133,8 @@ int runRender(const RenderOptions& o) {
         "\"triangles\": %zu, \"nan\": %lld, \"inf\": %lld, \"coverage\": %.6f, \"frame_ms\": %.3f, "
         "\"context\": \"%s\"",
         std::string(methodKey(o.scene.scene.method)).c_str(),
-        std::string(modelKey(o.scene.scene.model)).c_str(), o.scene.scene.level, image.width,
-        image.height, renderer.triangleCount(o.scene.scene), static_cast<long long>(s.nanCount),
+        std::string(modelKey(o.scene.scene.model)).c_str(), renderer.levelFor(scene, target.width(), target.height()),
+        image.width, image.height, renderer.triangleCount(scene, target.width(), target.height()), static_cast<long long>(s.nanCount),
         static_cast<long long>(s.infCount), s.coverage, ms, context->description().c_str());
     if (probe) {
       ProbeResult r = PixelProber(dataDir()).probe(renderer, scene, target.width(), target.height(), *scene.overlays.probe);

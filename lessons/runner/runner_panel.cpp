@@ -1,6 +1,7 @@
 #include "lessons/runner/runner_panel.h"
 
 #include "lessons/runner/window_app.h"
+#include "renderer/tessellation_level.h"
 
 #include <imgui.h>
 
@@ -131,7 +132,13 @@ void RunnerPanel::sceneControls(RunnerState& s) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("°/s##light", &s.lightSpeed, -180.0f, 180.0f, "%.0f");
-  ImGui::SliderInt("level", &scene.level, 1, scene.method == Method::Displaced ? 512 : 64);
+  bool autoLevel = scene.level == kAutoLevel;
+  if (ImGui::Checkbox("auto level", &autoLevel)) scene.level = autoLevel ? kAutoLevel : std::max(s.levelDrawn, 1);
+  ImGui::SameLine();
+  if (autoLevel)
+    ImGui::Text("level %d: chord error < %.1f px", s.levelDrawn, kChordBoundPixels);
+  else
+    ImGui::SliderInt("level", &scene.level, 1, scene.method == Method::Displaced ? 512 : 64);
   ImGui::SliderFloat("shininess n", &scene.material.shininess, 1.0f, 200.0f, "%.0f");
   if (!usesMaps(scene.method)) return;
   BumpSettings& b = scene.bumps;
@@ -151,6 +158,8 @@ void RunnerPanel::sceneControls(RunnerState& s) {
   if (isParallax(scene.method)) {
     ImGui::DragIntRange2("layers", &b.minLayers, &b.maxLayers, 0.2f, 1, 256);
     if (scene.method == Method::Relief) ImGui::SliderInt("refine", &b.refineSteps, 0, 16);
+    if (scene.method == Method::Pom || scene.method == Method::Relief)
+      ImGui::SliderFloat("pixels per layer", &b.pixelsPerLayer, 0.0f, 8.0f, b.pixelsPerLayer > 0.0f ? "%.1f" : "off");
     ImGui::Checkbox("self-shadow", &b.selfShadow);
   }
   static const std::pair<DebugView, const char*> kViews[] = {

@@ -23,6 +23,7 @@ struct RunnerState {
   std::string lessonError;
 
   Scene scene;  // what is on screen: the step's scene plus the presenter's toggles
+  int levelDrawn = 0;  // the tessellation level of the last frame (the chosen one when auto)
 
   // Motion: bumps read far better in motion than in stills. Degrees per second.
   bool orbitCamera = false, orbitLight = false;

@@ -147,6 +147,15 @@ void addBumpOptions(CLI::App& command, BumpSettings& b) {
              "layer counts for steep (MAX), POM and relief (MIN..MAX by view angle)")
       ->type_name("MIN,MAX");
   command.add_option_function<std::string>(
+             "--pixels-per-layer",
+             [&b](const std::string& t) {
+               float p = parseFiniteFloat("--pixels-per-layer", t);
+               if (p < 0.0f || p > 64.0f) throw CLI::ValidationError("--pixels-per-layer", "must be within 0..64");
+               b.pixelsPerLayer = p;
+             },
+             "POM and relief: at most one layer per P pixels the offset crosses on screen (0: by view angle alone)")
+      ->type_name("P");
+  command.add_option_function<std::string>(
              "--refine",
              [&b](const std::string& t) {
                int n = parseInt("--refine", t);
@@ -258,9 +267,21 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
              },
              "surface: teapot (default) or plane, the flat test patch")
       ->type_name("teapot|plane");
-  command.add_option("--level", o.scene.level, "tessellation level: N x N quads per patch")
-      ->check(CLI::Range(1, kMaxLevel))
-      ->type_name("N");
+  command.add_option_function<std::string>(
+             "--level",
+             [&o](const std::string& t) {
+               if (t == "auto") {
+                 o.scene.level = kAutoLevel;
+                 return;
+               }
+               const int n = parseInt("--level", t);
+               if (n < 1 || n > kMaxLevel)
+                 throw CLI::ValidationError("--level", "must be auto or within 1.." + std::to_string(kMaxLevel));
+               o.scene.level = n;
+             },
+             "tessellation level: N x N quads per patch, or auto (default): the fewest whose chord error "
+             "stays under half a pixel for this view and size")
+      ->type_name("N|auto");
   command.add_option_function<std::string>(
              "--terms", [&o](const std::string& t) { o.scene.terms = parseTerms("--terms", t); },
              "lighting terms on: any of ambient,diffuse,specular, or none")

@@ -171,6 +171,7 @@ std::vector<StabilitySample> StabilitySweeps::layers(const std::vector<int>& cou
   for (int n : counts) {
     Scene s = planeScene(70.0f);
     s.bumps.minLayers = s.bumps.maxLayers = n;
+    s.bumps.pixelsPerLayer = 0.0f;  // exactly n layers: the stair steps are the point
     std::vector<Point> one{{double(n), std::to_string(n), s}};
     for (StabilitySample& x : run(one, methods)) out.push_back(std::move(x));
   }

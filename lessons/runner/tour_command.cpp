@@ -63,6 +63,16 @@ std::string htmlEscape(std::string_view text) {
 
 namespace {
 
+// 9120 -> "9 120": thin groups, as the captions write numbers.
+std::string groupedThousands(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
+    out += digits[i];
+  }
+  return out;
+}
+
 // Caption lines become <br>-separated, after escaping.
 std::string htmlLines(std::string_view text) {
   std::string escaped = htmlEscape(text), out;
@@ -72,7 +82,27 @@ std::string htmlLines(std::string_view text) {
 
 }  // namespace
 
-std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, bool videos) {
+std::string meshNote(const std::vector<LessonRenderer::LevelDrawn>& levels, const std::vector<std::size_t>& triangles,
+                     Language language) {
+  const bool hr = language == Language::Croatian;
+  std::string note;
+  bool anyChosen = false;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (!note.empty()) note += "; ";
+    if (levels.size() > 1) note += k == 0 ? "A: " : "B: ";
+    note += (hr ? "razina " : "level ") + std::to_string(levels[k].level) + ", " + groupedThousands(triangles[k]) +
+            (hr ? " trokuta" : " triangles");
+    note += levels[k].chosen ? "*" : "";
+    anyChosen = anyChosen || levels[k].chosen;
+  }
+  if (anyChosen)
+    note += hr ? " (*odabrano za pogled: najmanje razine čija tetiva odstupa manje od pola piksela)"
+               : " (*chosen for the view: the fewest whose chord error is under half a pixel)";
+  return note;
+}
+
+std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, bool videos,
+                        const std::vector<std::vector<std::string>>& meshNotes) {
   const bool hr = language == Language::Croatian;
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"";
@@ -85,7 +115,7 @@ std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, b
        "h1{font-weight:600}h2{border-bottom:1px solid #444;padding-bottom:.2em;margin-top:2.5em}\n"
        "figure{margin:1.5em 0}img{max-width:100%;height:auto;border:1px solid #333}\n"
        "figcaption{margin-top:.5em;font-size:1.05em}\n"
-       ".step{color:#f0c060;font-weight:600}a{color:#8cf}nav li{margin:.2em 0}\n"
+       ".step{color:#f0c060;font-weight:600}.mesh{color:#999;font-size:.9em}a{color:#8cf}nav li{margin:.2em 0}\n"
        "</style>\n</head>\n<body>\n<h1>";
   h += hr ? "Prikaz površinskih neravnina" : "Displaying bumpy surfaces";
   h += "</h1>\n<p>";
@@ -109,8 +139,11 @@ std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, b
         h += "<video src=\"" + htmlEscape(fs::path(stepImageName(l, i)).replace_extension(".mp4").string()) +
              "\" autoplay loop muted playsinline width=\"640\"></video>\n";
       h += std::string("<figcaption><span class=\"step\">") +
-           (hr ? "Korak " : "Step ") + std::to_string(i + 1) + ".</span> " + htmlLines(stepCaption(l.steps[i], language)) +
-           "</figcaption>\n</figure>\n";
+           (hr ? "Korak " : "Step ") + std::to_string(i + 1) + ".</span> " + htmlLines(stepCaption(l.steps[i], language));
+      const std::size_t li = std::size_t(&l - lessons.data());
+      if (li < meshNotes.size() && i < meshNotes[li].size())
+        h += "<br>\n<span class=\"mesh\">" + htmlEscape(meshNotes[li][i]) + "</span>";
+      h += "</figcaption>\n</figure>\n";
     }
     h += "</section>\n";
   }
@@ -148,10 +181,20 @@ int runTour(const TourOptions& o) {
   if (o.animate && !videos)
     std::fprintf(stderr, "bumplab: ffmpeg not found, so no loops (install it: sudo apt-get install ffmpeg); the stills follow\n");
   std::size_t done = 0;
-  for (const Lesson& lesson : lessons)
+  std::vector<std::vector<std::string>> meshNotes;
+  for (const Lesson& lesson : lessons) {
+    meshNotes.emplace_back();
     for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
       const auto t0 = Clock::now();
       FloatImage image = lessonRenderer.renderStep(lesson, i, options);
+      std::vector<std::size_t> triangles;
+      for (const LessonRenderer::LevelDrawn& drawn : lessonRenderer.levelsDrawn()) {
+        const LessonStep& step = lesson.steps[i];
+        Scene scene = triangles.empty() || !step.compare ? step.scene : *step.compare;
+        scene.level = drawn.level;
+        triangles.push_back(renderer.triangleCount(scene, o.width, o.height));
+      }
+      meshNotes.back().push_back(meshNote(lessonRenderer.levelsDrawn(), triangles, o.language));
       const fs::path png = fs::path(o.out) / stepImageName(lesson, i);
       savePng8(png, image.width, image.height, 3, toRgb8(image).data());
       const LessonStep& step = lesson.steps[i];
@@ -163,10 +206,11 @@ int runTour(const TourOptions& o) {
           return toRgb8(lessonRenderer.renderScene(turntableFrame(step.scene, orbit, k, count), w, h, o.maxLevel));
         });
       }
-      std::fprintf(stderr, "[%2zu/%zu] %s  %.2f s\n", ++done, total, png.string().c_str(),
-                   std::chrono::duration<double>(Clock::now() - t0).count());
+      std::fprintf(stderr, "[%2zu/%zu] %s  %.2f s  %s\n", ++done, total, png.string().c_str(),
+                   std::chrono::duration<double>(Clock::now() - t0).count(), meshNotes.back().back().c_str());
     }
-  const std::string html = handoutHtml(lessons, o.language, videos);
+  }
+  const std::string html = handoutHtml(lessons, o.language, videos, meshNotes);
   writeFileAtomically(fs::path(o.out) / "index.html", html);
   std::fprintf(stderr, "wrote %zu images and %s in %.1f s\n", total, (fs::path(o.out) / "index.html").string().c_str(),
                std::chrono::duration<double>(Clock::now() - start).count());

@@ -31,7 +31,13 @@ std::string stepImageName(const Lesson& lesson, std::size_t index);
 
 // The handout: UTF-8 HTML, every text escaped, images by their file names.
 // With `videos`, steps that animate get their loop, "<image stem>.mp4", beside the still.
-std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, bool videos = false);
+// meshNotes[lesson][step]: the level and triangles each step was drawn with (meshNote), shown
+// under its caption.
+std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, bool videos = false,
+                        const std::vector<std::vector<std::string>>& meshNotes = {});
+// "level 12, 9 120 triangles (chosen: ...)" for a step drawn at `levels` (two for a comparison).
+std::string meshNote(const std::vector<LessonRenderer::LevelDrawn>& levels, const std::vector<std::size_t>& triangles,
+                     Language language);
 std::string htmlEscape(std::string_view text);
 
 }  // namespace bumplab

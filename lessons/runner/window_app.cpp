@@ -295,9 +295,11 @@ int runWindow(const RunOptions& o) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glBindTexture(GL_TEXTURE_2D, 0);
+        s.levelDrawn = lessonRenderer.levelsDrawn().front().level;
       } else {
         renderer.draw(scene, *target);
         window.present(*target);
+        s.levelDrawn = renderer.levelFor(scene, target->width(), target->height());
       }
       // The probe's CPU ray cast is too slow for every frame: on a new pixel, else a few times
       // a second (the scene may have changed under it).
