@@ -1,6 +1,7 @@
 #include "lessons/runner/lesson.h"
 
 #include "renderer/bump_maps.h"
+#include "renderer/image.h"
 
 #include <toml++/toml.h>
 
@@ -140,7 +141,8 @@ std::string mapSetList() {
 
 // A map file named in a lesson: relative to the lesson's folder, and inside it, so a lesson
 // handed around a class cannot read files elsewhere on the machine.
-std::string readMapFile(const Context& c, const toml::node& n) {
+// A file named in a lesson: relative to the lesson's folder and inside it.
+std::string readFileInFolder(const Context& c, const toml::node& n, const std::string& what) {
   const std::string text = readString(c, n);
   const fs::path relative(text);
   if (text.empty() || relative.is_absolute() || relative.has_root_name())
@@ -151,9 +153,11 @@ std::string readMapFile(const Context& c, const toml::node& n) {
   const fs::path inside = full.lexically_relative(folder);
   if (ec || inside.empty() || *inside.begin() == "..")
     fail(c, n, "'" + text + "' leaves the lesson's folder " + c.folder.string());
-  if (!fs::is_regular_file(full, ec)) fail(c, n, "map file '" + text + "' not found in " + c.folder.string());
+  if (!fs::is_regular_file(full, ec)) fail(c, n, what + " '" + text + "' not found in " + c.folder.string());
   return full.string();
 }
+
+std::string readMapFile(const Context& c, const toml::node& n) { return readFileInFolder(c, n, "map file"); }
 
 // --- the keys: how each is read into a Scene and how its value is described in a label ---
 
@@ -404,7 +408,8 @@ const std::vector<SceneKey>& sceneKeys() {
 }
 
 // Keys of a step that are not scene keys: they belong to that step alone.
-constexpr std::string_view kStepOnlyKeys[] = {"caption", "caption_hr", "compare", "compare_mode", "wipe", "labels", "labels_hr", "animate"};
+constexpr std::string_view kStepOnlyKeys[] = {"caption", "caption_hr", "compare", "compare_mode", "wipe",
+                                              "labels", "labels_hr", "animate", "picture"};
 constexpr std::string_view kTopKeys[] = {"title", "title_hr", "step"};
 
 bool isSceneKey(std::string_view k) {
@@ -499,6 +504,16 @@ LessonStep readStep(const Context& base, const toml::table& table, const Scene& 
   }
 
   const toml::node* compare = table.get("compare");
+  if (const toml::node* picture = table.get("picture")) {
+    Context pc{base.file, base.folder, "picture"};
+    if (compare) fail(pc, *picture, "a picture step shows no scene, so it compares none: drop compare");
+    step.picture = readFileInFolder(pc, *picture, "picture");
+    try {
+      loadPng(step.picture, 4096);  // a broken chart is the lesson's error, found before the class
+    } catch (const ImageError& e) {
+      fail(pc, *picture, e.what());
+    }
+  }
   const toml::node* mode = table.get("compare_mode");
   const toml::node* wipe = table.get("wipe");
   for (std::string_view k : {"compare_mode", "wipe", "labels", "labels_hr"})

@@ -16,8 +16,8 @@
 //     compare = { terms = ["ambient"] }     # the second configuration, relative to this step
 //     compare_mode = "split"                # split | wipe | difference
 //
-// Scene keys carry over from step to step; caption, caption_hr, compare, compare_mode, wipe and
-// labels belong to their own step only. The keys are listed in lesson.cpp (kSceneKeys) and in
+// Scene keys carry over from step to step; caption, caption_hr, compare, compare_mode, wipe,
+// labels, animate and picture belong to their own step only. The keys are listed in lesson.cpp (kSceneKeys) and in
 // README.md, "Lessons". Every error names the file, the line and the key.
 #pragma once
 #include "renderer/scene.h"
@@ -61,6 +61,9 @@ struct LessonStep {
   std::string labelA, labelB, labelAHr, labelBHr;
   std::string caption, captionHr;  // UTF-8, may hold several lines
   bool orbitCamera = false, orbitLight = false;  // `animate`: what moves when the step opens
+  // `picture`: a PNG shown instead of the scene (a chart of measured results), a path in the
+  // lesson's folder, checked when the lesson loads. The step's scene carries on to the next.
+  std::string picture;
   int line = 0;                    // the line of the step's [[step]] header
 };
 

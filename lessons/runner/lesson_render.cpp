@@ -113,12 +113,64 @@ FloatImage composeDifference(const FloatImage& a, const FloatImage& b, float gai
   return out;
 }
 
+const Image& LessonRenderer::picture(const std::string& file) {
+  auto it = pictures_.find(file);
+  if (it == pictures_.end()) it = pictures_.emplace(file, loadPng(file, 4096)).first;
+  return it->second;
+}
+
+FloatImage fitPicture(const Image& picture, int width, int height, int areaHeight, glm::vec3 background) {
+  FloatImage out{width, height, {}};
+  out.rgba.resize(std::size_t(width) * std::size_t(height) * 4);
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+    out.rgba[i] = background.r;
+    out.rgba[i + 1] = background.g;
+    out.rgba[i + 2] = background.b;
+    out.rgba[i + 3] = 1.0f;
+  }
+  const float margin = 0.02f * float(height);
+  const float scale = std::min((float(width) - 2 * margin) / float(picture.width),
+                               (float(areaHeight) - 2 * margin) / float(picture.height));
+  if (scale <= 0.0f) return out;
+  const int w = std::max(1, int(float(picture.width) * scale)), h = std::max(1, int(float(picture.height) * scale));
+  const int x0 = (width - w) / 2, y0 = std::max(0, (areaHeight - h) / 2);
+  // Each output pixel averages the source pixels under it (a box filter: charts have thin lines
+  // and small text, which point sampling would break up).
+  auto channel = [&](int x, int y, int c) {
+    if (picture.channels <= 2) return picture.at(x, y, 0);
+    return picture.at(x, y, c);
+  };
+  for (int y = 0; y < h && y0 + y < height; ++y) {
+    const int sy0 = int(float(y) / scale), sy1 = std::max(sy0 + 1, std::min(picture.height, int(float(y + 1) / scale)));
+    for (int x = 0; x < w && x0 + x < width; ++x) {
+      const int sx0 = int(float(x) / scale), sx1 = std::max(sx0 + 1, std::min(picture.width, int(float(x + 1) / scale)));
+      glm::vec3 sum(0.0f);
+      for (int sy = sy0; sy < sy1; ++sy)
+        for (int sx = sx0; sx < sx1; ++sx) sum += glm::vec3(channel(sx, sy, 0), channel(sx, sy, 1), channel(sx, sy, 2));
+      sum /= float((sy1 - sy0) * (sx1 - sx0));
+      float* p = &out.rgba[(std::size_t(y0 + y) * std::size_t(width) + std::size_t(x0 + x)) * 4];
+      p[0] = sum.r;
+      p[1] = sum.g;
+      p[2] = sum.b;
+    }
+  }
+  return out;
+}
+
 FloatImage LessonRenderer::renderStep(const LessonStep& step, const std::string& heading,
                                       const StepRenderOptions& o) {
   levelsDrawn_.clear();
   FloatImage image;
   int seam = -1;  // the column between the two pictures of a split or wipe
-  if (!step.compare) {
+  if (!step.picture.empty()) {
+    // Fitted above the caption band, which is measured by drawing it on a scratch frame.
+    int areaHeight = o.height;
+    if (o.ui) {
+      FloatImage scratch{o.width, o.height, std::vector<float>(std::size_t(o.width) * std::size_t(o.height) * 4, 0.0f)};
+      areaHeight = drawCaptionBand(scratch, heading, stepCaption(step, o.language));
+    }
+    image = fitPicture(picture(step.picture), o.width, o.height, areaHeight, step.scene.background);
+  } else if (!step.compare) {
     image = renderScene(step.scene, o.width, o.height, o.maxLevel, o.supersample);
   } else if (step.mode == CompareMode::Split) {
     // Each side is a whole view at half the width, so both teapots are seen entire.

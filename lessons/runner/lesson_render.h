@@ -4,6 +4,7 @@
 // Used by `bumplab render --lesson` and `bumplab tour`.
 #pragma once
 #include "lessons/runner/lesson.h"
+#include "renderer/image.h"
 #include "renderer/overlays.h"
 #include "renderer/render_target.h"
 #include "renderer/renderer.h"
@@ -50,13 +51,18 @@ class LessonRenderer {
 
  private:
   RenderTarget& target(int width, int height);
+  const Image& picture(const std::string& file);
   Renderer& renderer_;
   std::map<std::pair<int, int>, std::unique_ptr<RenderTarget>> targets_;
   std::vector<LevelDrawn> levelsDrawn_;
+  std::map<std::string, Image> pictures_;  // picture steps' files, decoded once
 };
 
 // --- composition on the CPU (exposed for tests) ---
 
+// A picture (a chart) scaled to fit, centred in the top `areaHeight` rows of a width x height
+// frame filled with `background`.
+FloatImage fitPicture(const Image& picture, int width, int height, int areaHeight, glm::vec3 background);
 // a beside b (same size), cropped to `width`.
 FloatImage composeSideBySide(const FloatImage& a, const FloatImage& b, int width);
 // a left of column round(position * width), b from there on.

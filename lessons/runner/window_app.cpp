@@ -269,7 +269,9 @@ int runWindow(const RunOptions& o) {
 
     // Where the picture goes: beside the panel. A single scene is drawn full size with its image
     // shifted right; a comparison is composed at the size of the free area.
-    const LessonStep* comparing = s.currentStep() && s.currentStep()->compare ? s.currentStep() : nullptr;
+    // A picture step (a chart) is composed the same way.
+    const LessonStep* step = s.currentStep();
+    const LessonStep* comparing = step && (step->compare || !step->picture.empty()) ? step : nullptr;
     const int freeLeft = s.panelVisible ? int(float(w) * kPanelWidth) : 0;
     if (s.click) {  // window fraction -> lesson-frame pixel of the picture under the cursor
       glm::dvec2 f = *s.click;
