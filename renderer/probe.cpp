@@ -477,17 +477,21 @@ ProbeResult PixelProber::probe(Renderer& renderer, const Scene& s, int width, in
     case Method::Flat: {  // shaders/flat.geom: the face normal, once, at the centroid
       glm::vec3 N = glm::normalize(faceNormal);
       if (glm::dot(N, cornerNormal[0] + cornerNormal[1] + cornerNormal[2]) < 0.0f) N = -N;
-      setVectors(r, (corner[0] + corner[1] + corner[2]) / 3.0f, N, N, s);
+      const glm::vec3 centroid = (corner[0] + corner[1] + corner[2]) / 3.0f;
+      if (glm::dot(N, eyePosition(s.camera) - centroid) < 0.0f) N = -N;  // the inside, lit from inside
+      setVectors(r, centroid, N, N, s);
       r.terms = phongAt(s, N, r);
       r.note = "flat: evaluated once per triangle, at its centroid, with the face normal";
       break;
     }
     case Method::Gouraud: {  // shaders/gouraud.vert: per vertex, the colours interpolated
-      const glm::vec3 N = glm::normalize(f.normal);
+      const glm::vec3 N = r.smoothNormal;
+      const float side = r.frontFacing ? 1.0f : -1.0f;  // the inside takes the back colours
       setVectors(r, hit->position, N, N, s);
       for (int k = 0; k < 3; ++k) {
         ProbeResult atCorner;
-        setVectors(atCorner, corner[std::size_t(k)], glm::normalize(cornerNormal[std::size_t(k)]), glm::normalize(cornerNormal[std::size_t(k)]), s);
+        const glm::vec3 Nk = side * glm::normalize(cornerNormal[std::size_t(k)]);
+        setVectors(atCorner, corner[std::size_t(k)], Nk, Nk, s);
         const PhongTerms t = phongAt(s, atCorner.N, atCorner);
         r.terms.ambient += hit->barycentric[k] * t.ambient;
         r.terms.diffuse += hit->barycentric[k] * t.diffuse;

@@ -1,5 +1,6 @@
 #version 330 core
-in vec3 vColour;
+in vec3 vFrontColour;
+in vec3 vBackColour;
 out vec4 fragColour;
 
-void main() { fragColour = vec4(vColour, 1.0); }
+void main() { fragColour = vec4(gl_FrontFacing ? vFrontColour : vBackColour, 1.0); }

@@ -10,11 +10,15 @@ uniform mat4 model;
 uniform mat3 normalMatrix;
 uniform mat4 viewProjection;
 
-out vec3 vColour;
+// Both sides: which one a pixel shows is known only after rasterisation (gl_FrontFacing),
+// and the inside of the teapot, seen through its opening, is lit from the inside.
+out vec3 vFrontColour;
+out vec3 vBackColour;
 
 void main() {
     vec3 P = (model * vec4(aPosition, 1.0)).xyz;
     vec3 N = normalize(normalMatrix * aNormal);
-    vColour = sumOf(phongTerms(N, toLight(P), toViewer(P), distance(lightPosition, P)));
+    vFrontColour = sumOf(phongTerms(N, toLight(P), toViewer(P), distance(lightPosition, P)));
+    vBackColour = sumOf(phongTerms(-N, toLight(P), toViewer(P), distance(lightPosition, P)));
     gl_Position = viewProjection * vec4(P, 1.0);
 }

@@ -39,13 +39,18 @@ glm::vec3 expectedColour(const Scene& s, const Mesh& mesh, const test::RayHit& h
       glm::vec3 P = (vertex(0).position + vertex(1).position + vertex(2).position) / 3.0f;
       glm::vec3 N = glm::normalize(glm::cross(vertex(1).position - vertex(0).position,
                                               vertex(2).position - vertex(0).position));
+      if (glm::dot(N, vertex(0).normal + vertex(1).normal + vertex(2).normal) < 0.0f) N = -N;  // outward
+      if (glm::dot(N, eye - P) < 0.0f) N = -N;  // a face seen from inside is lit from inside
       return evaluatePhongAt(s.light, s.material, s.terms, P, N, eye).sum();
     }
     case Method::Gouraud: {
+      // Both sides are lit at each vertex; the pixel shows the side it sees.
+      const glm::vec3 Ni = interpolate(mesh, hit, [](const Vertex& v) { return v.normal; });
+      const float side = glm::dot(Ni, eye - hit.position) < 0.0f ? -1.0f : 1.0f;
       glm::vec3 colour(0.0f);
       for (int k = 0; k < 3; ++k)
         colour += hit.barycentric[k] *
-                  evaluatePhongAt(s.light, s.material, s.terms, vertex(k).position, vertex(k).normal, eye).sum();
+                  evaluatePhongAt(s.light, s.material, s.terms, vertex(k).position, side * vertex(k).normal, eye).sum();
       return colour;
     }
     default: {
