@@ -21,10 +21,16 @@ static const char* glErrorName(GLenum e) {
 bool reportGlError(const char* where) {
   GLenum e = glGetError();
   if (e == GL_NO_ERROR) return false;
+  static std::mutex mutex;
   static std::set<std::string> reported;
-  if (reported.insert(where).second)
-    std::fprintf(stderr, "bumplab: %s (0x%04x) in %s (reported once)\n", glErrorName(e), e, where);
-  while (glGetError() != GL_NO_ERROR) {
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (reported.insert(where ? where : "?").second)
+      std::fprintf(stderr, "bumplab: %s (0x%04x) in %s (reported once)\n", glErrorName(e), e,
+                   where ? where : "?");
+  }
+  // Every flag the driver has set; bounded, since a lost context may keep answering.
+  for (int i = 0; i < 32 && glGetError() != GL_NO_ERROR; ++i) {
   }
   return true;
 }

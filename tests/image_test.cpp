@@ -1,4 +1,5 @@
 #include "renderer/image.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -343,12 +344,20 @@ TEST(ImageTest, RefusesMissingFilesDirectoriesAndHugeFiles) {
     EXPECT_NE(message.find("larger than the 256 MiB limit"), std::string::npos) << message;
 }
 
+// Root reads mode-000 files, so the load runs in a child that is not root (as root: uid 65534).
 TEST(ImageTest, RefusesUnreadableFile) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root reads files regardless of permissions";
     TempDir dir;
+    fs::permissions(dir.path(), fs::perms(0755));  // the unprivileged child must reach the file
     writeBytes(dir / "locked.png", greyPng(4, 4));
+    writeBytes(dir / "open.png", greyPng(4, 4));
     fs::permissions(dir / "locked.png", fs::perms::none);
-    const std::string message = loadError(dir / "locked.png");
+    fs::permissions(dir / "open.png", fs::perms(0644));
+    const std::string message = test::inRestrictedChild({.unprivileged = true}, [&] {
+        // The readable twin must load in the same child: only the permissions differ.
+        const std::string control = loadError(dir / "open.png");
+        return control.empty() ? loadError(dir / "locked.png") : "control failed: " + control;
+    });
+    EXPECT_TRUE(startsWith(message, (dir / "locked.png").string() + ": ")) << message;
     EXPECT_NE(message.find("cannot open: Permission denied"), std::string::npos) << message;
 }
 
@@ -427,15 +436,30 @@ TEST(AtomicWriteTest, FailedWriteLeavesExistingFileUnchanged) {
     EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"map.png"});
 }
 
+// Root writes into read-only directories, so the write runs in a child that is not root (as
+// root: uid 65534, no groups); a writable directory beside it shows the child can write at all.
 TEST(AtomicWriteTest, ReadOnlyDirectoryLeavesExistingFileUnchanged) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
     TempDir dir;
-    writeBytes(dir / "map.png", "old contents");
-    fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
-    const std::string message = writeError(dir / "map.png", "new");
-    fs::permissions(dir.path(), fs::perms::owner_all);
-    EXPECT_NE(message.find("Permission denied"), std::string::npos) << message;
-    EXPECT_EQ(readBytes(dir / "map.png"), "old contents");
+    fs::permissions(dir.path(), fs::perms(0755));
+    fs::create_directory(dir / "ro");
+    fs::create_directory(dir / "open");
+    writeBytes(dir / "ro/map.png", "old contents");
+    fs::permissions(dir / "ro/map.png", fs::perms(0644));
+    fs::permissions(dir / "ro", fs::perms(0555));
+    fs::permissions(dir / "open", fs::perms::all);
+    const std::string message = test::inRestrictedChild({.unprivileged = true}, [&] {
+        const std::string control = writeError(dir / "open/map.png", "new");
+        return control.empty() ? writeError(dir / "ro/map.png", "new") : "control failed: " + control;
+    });
+    fs::permissions(dir / "ro", fs::perms::owner_all, fs::perm_options::add);
+    EXPECT_TRUE(startsWith(message, (dir / "ro/map.png").string() + ": cannot create temporary file in " +
+                                        (dir / "ro").string() + ": Permission denied"))
+        << message;
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 0) << message;
+    EXPECT_EQ(readBytes(dir / "ro/map.png"), "old contents");
+    EXPECT_EQ(listing(dir / "ro"), std::vector<std::string>{"map.png"});
+    EXPECT_EQ(readBytes(dir / "open/map.png"), "new");
+    EXPECT_EQ(listing(dir / "open"), std::vector<std::string>{"map.png"});
 }
 
 TEST(PngEncodingTest, Crc32MatchesKnownValues) {

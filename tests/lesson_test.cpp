@@ -175,12 +175,20 @@ struct Malformed {
   const char* mention;  // a part of the reason
 };
 
+// Made at run time, not committed: a lesson of exactly 10 MiB whose third line is not TOML.
+std::string tenMegabyteLesson() {
+  std::string text = "title = \"ten megabytes\"\n[[step]]\nmethod = \"phong\n";
+  text.resize(std::size_t(10) << 20, 'x');
+  text.back() = '\n';
+  return text;
+}
+
 std::vector<Malformed> malformedCases() {
   const std::string head = "title = \"broken\"\n[[step]]\n";  // lines 1-2
   return {
       {"bad-toml", head + "method = \"phong\nlevel = 3\n", 3, "method", "not valid TOML"},
       {"unknown-key", head + "method = \"phong\"\ncolour = [1, 0, 0]\n", 4, "colour", "known: method, model"},
-      {"wrong-type", head + "level = \"high\"\n", 3, "level", "expected a whole number, got a string"},
+      {"wrong-type", head + "level = \"high\"\n", 3, "level", "expected a whole number or \"auto\", got \"high\""},
       {"wrong-type-array", head + "camera = 30\n", 3, "camera", "expected [azimuth, elevation]"},
       {"unknown-method", head + "method = \"wood\"\n", 3, "method", "unknown method 'wood' (use flat|gouraud|phong"},
       {"missing-map", head + "maps = \"marble\"\n", 3, "maps", "unknown map set 'marble' (use bricks|stones"},
@@ -205,6 +213,8 @@ std::vector<Malformed> malformedCases() {
       {"empty", "title = \"nothing here\"\n", 1, "step", "no steps"},
       {"empty-array", "title = \"t\"\nstep = []\n", 2, "step", "expected [[step]] tables"},
       {"too-big", "title = \"t\"\n# " + std::string(kMaxLessonFileBytes, 'x') + "\n", 1, nullptr, "over the 1 MiB"},
+      // 10 MiB exactly, broken TOML from its third line: refused from its size, never parsed.
+      {"ten-mb", tenMegabyteLesson(), 1, nullptr, "file is 10485760 bytes, over the 1 MiB a lesson may have"},
   };
 }
 
@@ -226,6 +236,7 @@ TEST(Lessons, MalformedFilesNameFileLineAndKey) {
       EXPECT_EQ(what.find('\n'), std::string::npos) << m.name << ": one line";
     }
   }
+  fs::remove_all(dir);  // the 1 MiB and 10 MiB files
 }
 
 TEST(Lessons, AMissingFileIsNamed) {
@@ -251,6 +262,7 @@ TEST(Lessons, BrokenLessonsFailCleanlyOnTheCommandLine) {
     EXPECT_EQ(countLines(r.output), 1u) << m.name << ": " << r.output;
   }
   EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
 }
 
 TEST(Lessons, StepOutOfRangeNamesTheLessonAndItsSteps) {

@@ -1,9 +1,16 @@
 #include "tests/test_support.h"
 
 #include <array>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <fcntl.h>
+#include <grp.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace bumplab::test {
 
@@ -24,6 +31,143 @@ CommandResult runBumplab(const std::string& arguments) {
 }
 
 std::filesystem::path sourceDir() { return BUMPLAB_SOURCE_DIR; }
+
+std::string bumplabBinary() { return BUMPLAB_BINARY; }
+
+CommandResult runShell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+namespace {
+
+// In the child, after fork: only system calls and no allocation. Returns nullptr or what failed.
+const char* applyRestrictions(const Restrictions& r) {
+  if (r.maxFileBytes >= 0) {
+    std::signal(SIGXFSZ, SIG_IGN);  // an ignored signal stays ignored across exec
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) != 0) return "getrlimit(RLIMIT_FSIZE)";
+    limit.rlim_cur = rlim_t(r.maxFileBytes);
+    if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur) limit.rlim_cur = limit.rlim_max;
+    if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) return "setrlimit(RLIMIT_FSIZE)";
+  }
+  if (r.unprivileged && ::geteuid() == 0) {
+    if (::setgroups(0, nullptr) != 0) return "setgroups";
+    if (::setgid(kUnprivilegedId) != 0) return "setgid";
+    if (::setuid(kUnprivilegedId) != 0) return "setuid";
+    if (::geteuid() != kUnprivilegedId || ::setuid(0) == 0) return "dropping root";
+  }
+  return nullptr;
+}
+
+void writeAll(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    data += n;
+    size -= std::size_t(n);
+  }
+}
+
+std::string readAll(int fd) {
+  std::string out;
+  std::array<char, 4096> buffer;
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return out;
+    out.append(buffer.data(), std::size_t(n));
+  }
+}
+
+std::string describeStatus(int status) {
+  if (WIFSIGNALED(status)) return "<killed by signal " + std::to_string(WTERMSIG(status)) + ">";
+  return "<exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ">";
+}
+
+}  // namespace
+
+std::string inRestrictedChild(const Restrictions& restrictions, const std::function<std::string()>& body) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("child: pipe: ") + std::strerror(errno);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return std::string("child: fork: ") + std::strerror(errno);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    if (const char* failed = applyRestrictions(restrictions)) {
+      writeAll(fds[1], "child: ", 7);
+      writeAll(fds[1], failed, std::strlen(failed));
+      writeAll(fds[1], " failed", 7);
+      ::_exit(2);
+    }
+    std::string result;
+    try {
+      result = body();
+    } catch (const std::exception& e) {
+      result = std::string("child: threw ") + e.what();
+    } catch (...) {
+      result = "child: threw";
+    }
+    writeAll(fds[1], result.data(), result.size());
+    ::_exit(0);  // no atexit handlers, no static destructors: they belong to the parent
+  }
+  ::close(fds[1]);
+  std::string result = readAll(fds[0]);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (result.rfind("child: ", 0) == 0) return result;
+    return "child: " + describeStatus(status) + " " + result;
+  }
+  return result;
+}
+
+CommandResult runBumplabRestricted(const std::string& arguments, const Restrictions& restrictions) {
+  const std::string command = std::string(BUMPLAB_BINARY) + " " + arguments;
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return {-1, "pipe failed"};
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return {-1, "fork failed"};
+  }
+  if (pid == 0) {
+    ::dup2(fds[1], 1);  // dup2 clears O_CLOEXEC on the copies
+    ::dup2(fds[1], 2);
+    if (const char* failed = applyRestrictions(restrictions)) {
+      writeAll(2, "child: ", 7);
+      writeAll(2, failed, std::strlen(failed));
+      writeAll(2, " failed\n", 8);
+      ::_exit(126);
+    }
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    writeAll(2, "child: exec /bin/sh failed\n", 27);
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  std::string output = readAll(fds[0]);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status)) return {-1, output + describeStatus(status)};
+  return {WEXITSTATUS(status), output};
+}
 
 std::filesystem::path scratchDir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("bumplab-test-" + name);

@@ -29,6 +29,21 @@ STYLE = {
 PEER_MARKER = "*"
 
 
+
+def save_atomically(fig, path, dpi):
+    """Writes the PNG next to its final name, then renames it there: a crash or a full disk
+    leaves the old chart whole (bumplab writes every output this way)."""
+    path = str(path)
+    temporary = os.path.join(os.path.dirname(path) or ".", "." + os.path.basename(path) + ".tmp." + str(os.getpid()))
+    try:
+        fig.savefig(temporary, dpi=dpi, format="png")
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        raise
+
+
 def style(method):
     return STYLE.get(method, ("#333333", "o"))
 
@@ -152,7 +167,7 @@ def tradeoff(args):
     fig.suptitle("Speed against accuracy (lower left is better). Stars: peer presets; black-edged: bumplab's "
                  "defaults; dashed: the Pareto front", fontsize=12)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=100)
+    save_atomically(fig, args.out, dpi=100)
     print("wrote", args.out)
 
 
@@ -212,7 +227,7 @@ def triangles(args):
         ax.legend(fontsize=9)
     fig.suptitle("Error against triangle count: model no more than a scene needs", fontsize=12)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    save_atomically(fig, args.out, dpi=110)
     print("wrote", args.out)
 
 
@@ -272,7 +287,7 @@ def stability(args):
     fig.suptitle("Where methods break (red x: NaN or Inf pixels; dashed red: the stated error bound)", fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.975))
     out = os.path.join(args.dir, "stability.png")
-    fig.savefig(out, dpi=100)
+    save_atomically(fig, out, dpi=100)
     print("wrote", out)
 
 

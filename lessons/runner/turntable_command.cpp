@@ -6,10 +6,13 @@
 #include "renderer/renderer.h"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace bumplab {
 
@@ -46,6 +49,15 @@ Scene turntableFrame(const Scene& base, Orbit orbit, int index, int count) {
   return s;
 }
 
+namespace {
+// 'text' for /bin/sh, with any ' inside closed, escaped and reopened.
+std::string shellQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
 bool ffmpegAvailable() { return std::system("ffmpeg -version > /dev/null 2>&1") == 0; }
 
 void encodeVideo(const std::filesystem::path& out, int width, int height, int fps, int count,
@@ -65,22 +77,42 @@ void encodeVideo(const std::filesystem::path& out, int width, int height, int fp
     throw std::invalid_argument(out.string() + ": use .mp4, .webm or .gif");
   if ((ext != ".gif") && (width % 2 || height % 2))
     throw std::invalid_argument("--size: video needs an even width and height, not " + std::to_string(width) + "x" + std::to_string(height));
-  const std::filesystem::path temporary = out.parent_path() / ("." + out.filename().string() + ".partial" + ext);
+  // Unique names, so two runs into one folder do not collide; ffmpeg's messages go to a log in
+  // the system's temporary folder, which is writable even where `out` is not.
+  const std::string tag = std::to_string(::getpid());
+  const std::filesystem::path temporary = out.parent_path() / ("." + out.filename().string() + ".partial." + tag + ext);
+  const std::filesystem::path log = std::filesystem::temp_directory_path() / ("bumplab-ffmpeg-" + tag + ".log");
   const std::string command = "ffmpeg -v error -y -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width) + "x" +
                               std::to_string(height) + " -r " + std::to_string(fps) + " -i - " + codec +
                               " -fflags +bitexact -flags:v +bitexact -map_metadata -1 -f " +
-                              (ext == ".mp4" ? "mp4" : ext == ".webm" ? "webm" : "gif") + " '" + temporary.string() + "'";
+                              (ext == ".mp4" ? "mp4" : ext == ".webm" ? "webm" : "gif") + " " +
+                              shellQuoted(temporary.string()) + " 2>" + shellQuoted(log.string());
   FILE* pipe = popen(command.c_str(), "w");
   if (!pipe) throw std::runtime_error("could not start ffmpeg");
+  // An ffmpeg that stopped early (it cannot write its file) closes the pipe: the next write
+  // must fail with EPIPE, not kill bumplab with SIGPIPE before it can say why.
+  const auto previousHandler = std::signal(SIGPIPE, SIG_IGN);
   bool written = true;
   for (int i = 0; i < count && written; ++i) {
     std::vector<std::uint8_t> rgb = frameAt(i);
     written = std::fwrite(rgb.data(), 1, rgb.size(), pipe) == rgb.size();
   }
   const int status = pclose(pipe);
-  if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error(out.string() + ": ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+  std::signal(SIGPIPE, previousHandler);
+  // ffmpeg 5.1 exits with 0 even when it could not finish its file (a full disk): with -v error
+  // anything it printed is an error, so a message fails the video as surely as an exit status.
+  std::string message;
+  {
+    std::ifstream in(log);
+    std::getline(in, message);
+  }
+  std::filesystem::remove(log);
+  if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !message.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error(out.string() + ": ffmpeg failed (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
+                             (message.empty() ? std::string() : ": " + message));
   }
   std::filesystem::rename(temporary, out);
 }
@@ -100,11 +132,16 @@ int runTurntable(const TurntableOptions& o) {
   Renderer renderer(dataDir());
   RenderTarget target(o.scene.width, o.scene.height);
   const auto start = Clock::now();
-  encodeVideo(o.out, o.scene.width, o.scene.height, o.fps, count, [&](int i) {
-    renderer.draw(turntableFrame(base, o.orbit, i, count), target);
-    std::fprintf(stderr, "\rturntable: frame %d/%d", i + 1, count);
-    return toRgb8(target.read());
-  });
+  try {
+    encodeVideo(o.out, o.scene.width, o.scene.height, o.fps, count, [&](int i) {
+      renderer.draw(turntableFrame(base, o.orbit, i, count), target);
+      std::fprintf(stderr, "\rturntable: frame %d/%d", i + 1, count);
+      return toRgb8(target.read());
+    });
+  } catch (...) {
+    std::fputc('\n', stderr);  // end the progress line: the error gets a line of its own
+    throw;
+  }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::fprintf(stderr, "\rturntable: %d frames %dx%d in %.1f s (%.1f frames per second, render + encode) -> %s\n",
                count, o.scene.width, o.scene.height, seconds, count / seconds, o.out.c_str());
