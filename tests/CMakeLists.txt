@@ -20,6 +20,11 @@ add_test(NAME window_keys_toggle_terms_under_xvfb
                  --frames 8 --size 640x360 --keys Right,A,D,S,T,V,W --print-state)
 set_tests_properties(window_keys_toggle_terms_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION
   "\"step\": 2, \"method\": \"phong\", \"ambient\": true, \"diffuse\": false, \"specular\": true, \"frames\": true, \"vectors\": true, \"wireframe\": true")
+# A lesson whose first step is a picture (a chart), then a scene: both paths of the window.
+add_test(NAME window_shows_chart_steps_under_xvfb
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:bumplab> run --lesson ${CMAKE_SOURCE_DIR}/lessons/13-measured.toml
+                 --frames 6 --size 640x360 --keys Right --print-state)
+set_tests_properties(window_shows_chart_steps_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "\"step\": 2, \"method\": \"pom\"")
 add_test(NAME no_display_says_so_in_one_line
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:bumplab> run)
 set_tests_properties(no_display_says_so_in_one_line PROPERTIES
@@ -27,7 +32,7 @@ set_tests_properties(no_display_says_so_in_one_line PROPERTIES
 set_tests_properties(no_display_says_so_in_one_line PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT}")
 # Under Xvfb, Mesa's GLX driver is dlclose'd before LeakSanitizer looks, which leaves its
 # allocations without symbols to suppress by; leaks are checked by every other test.
-set_tests_properties(window_runs_frames_under_xvfb window_keys_toggle_terms_under_xvfb PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
+set_tests_properties(window_runs_frames_under_xvfb window_keys_toggle_terms_under_xvfb window_shows_chart_steps_under_xvfb PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
 
 # Benchmarks are programs, not tests: run build/bumplab_bench by hand.
 add_executable(bumplab_bench benchmarks.cpp)

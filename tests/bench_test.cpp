@@ -34,9 +34,11 @@ bool isPng(const std::filesystem::path& file) {
   return text.size() > 1000 && text.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
 
-TEST(Bench, TinyRunWritesTheCsvReportAndCharts) {
+// The quick bench, as a user runs it (under two minutes here): its files and their shape. What
+// it measures is the bench's to report, not a test's to assert (timings vary with the load).
+TEST(Bench, QuickRunWritesTheCsvReportAndCharts) {
   const auto dir = test::scratchDir("bench");
-  const test::CommandResult r = test::runBumplab("bench --tiny --out " + dir.string());
+  const test::CommandResult r = test::runBumplab("bench --quick --out " + dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("[  1/"), std::string::npos) << "progress on the terminal";
 
@@ -61,9 +63,10 @@ TEST(Bench, TinyRunWritesTheCsvReportAndCharts) {
     const double ssim = std::stod(f[14]);
     EXPECT_TRUE(ssim > 0.0 && ssim <= 1.0) << line;
   }
-  EXPECT_GE(rows, 15);
+  EXPECT_GE(rows, 60);
   EXPECT_EQ(presets, (std::set<std::string>{"peer-pom-8-32", "peer-pom-48", "peer-relief-16-6"}));
-  for (const char* m : {"flat", "gouraud", "phong", "normal", "pom", "relief", "displaced"})
+  for (const char* m : {"flat", "gouraud", "phong", "normal", "parallax", "offset-limited", "steep", "pom", "relief",
+                        "displaced"})
     EXPECT_TRUE(methods.count(m)) << m;
 
   const std::string report = fileText(dir / "report.md");

@@ -96,5 +96,17 @@ TEST(PictureStep, BadPicturesAreTheLessonsErrorNamingThePath) {
   }
 }
 
+// The measured lesson shows the charts `bumplab bench` and `bumplab stability` write, by the
+// names they write them under.
+TEST(PictureStep, TheMeasuredLessonShowsTheBenchAndStabilityCharts) {
+  const Lesson lesson = loadLesson(test::sourceDir() / "lessons" / "13-measured.toml");
+  std::vector<std::string> pictures;
+  for (const LessonStep& step : lesson.steps)
+    if (!step.picture.empty()) pictures.push_back(fs::path(step.picture).filename().string());
+  EXPECT_EQ(pictures, (std::vector<std::string>{"tradeoff.png", "triangles.png", "stability.png"}));
+  for (const LessonStep& step : lesson.steps)
+    if (!step.picture.empty()) EXPECT_GE(loadPng(step.picture).width, 1000) << step.picture << ": big enough to read";
+}
+
 }  // namespace
 }  // namespace bumplab

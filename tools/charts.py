@@ -244,7 +244,13 @@ def stability(args):
             sweeps[name] = list(csv.DictReader(f))
     if not sweeps:
         sys.exit("charts.py: no sweep-*.csv in " + args.dir)
-    cols = 3
+    if args.sweeps:
+        wanted = args.sweeps.split(",")
+        missing = [w for w in wanted if w not in sweeps]
+        if missing:
+            sys.exit("charts.py: no sweep-%s.csv in %s" % (missing[0], args.dir))
+        sweeps = {w: sweeps[w] for w in wanted}
+    cols = len(sweeps) if args.sweeps else 3
     nrows = (len(sweeps) + cols - 1) // cols
     fig, axes = plt.subplots(nrows, cols, figsize=(6.4 * cols, 4.8 * nrows), squeeze=False)
     for ax, (name, rows) in zip(axes.flat, sweeps.items()):
@@ -286,7 +292,7 @@ def stability(args):
         ax.axis("off")
     fig.suptitle("Where methods break (red x: NaN or Inf pixels; dashed red: the stated error bound)", fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.975))
-    out = os.path.join(args.dir, "stability.png")
+    out = args.out or os.path.join(args.dir, "stability.png")
     save_atomically(fig, out, dpi=100)
     print("wrote", out)
 
@@ -317,6 +323,8 @@ def main():
     n.add_argument("--bumpy-depth", type=float, default=0.08)
     s = sub.add_parser("stability")
     s.add_argument("dir")
+    s.add_argument("--sweeps", default="", help="only these sweeps, comma-separated, in one row (for a lesson)")
+    s.add_argument("--out", default="", help="the PNG (default DIR/stability.png)")
     args = p.parse_args()
     {"tradeoff": tradeoff, "triangles": triangles, "stability": stability}[args.chart](args)
 
