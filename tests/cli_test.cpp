@@ -1,5 +1,6 @@
 // The command line as users and lessons call it: good calls work, bad ones give one line that
 // names the argument, and a non-zero exit.
+#include "renderer/image.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -57,6 +58,23 @@ TEST(Cli, RenderWritesAPngAndStatsJson) {
   double coverage = std::stod(r.output.substr(at + 12));
   EXPECT_GT(coverage, 0.1);
   EXPECT_LT(coverage, 0.6);
+}
+
+// The EGL back end (how the bench reaches a real GPU) draws what OSMesa draws: here both are
+// Mesa's llvmpipe, so the images are the same to the bit.
+TEST(Cli, EglBackendDrawsWhatOsmesaDraws) {
+  auto dir = test::scratchDir("cli-egl");
+  const std::string scene = "render --method pom --maps stones --size 160x90 --stats --out ";
+  // Mesa's EGL driver is dlclose'd before LeakSanitizer looks, leaving its allocations without
+  // symbols to suppress by (as GLX under Xvfb, tests/CMakeLists.txt); leaks are checked by
+  // every other test, the OSMesa run below included.
+  test::CommandResult egl = test::runShell("ASAN_OPTIONS=detect_leaks=0 " + test::bumplabBinary() + " " + scene +
+                                           (dir / "egl.png").string() + " --backend egl");
+  ASSERT_EQ(egl.exitCode, 0) << egl.output;
+  EXPECT_NE(egl.output.find("\"context\": \"EGL"), std::string::npos) << egl.output;
+  test::CommandResult osmesa = test::runBumplab(scene + (dir / "osmesa.png").string());
+  ASSERT_EQ(osmesa.exitCode, 0) << osmesa.output;
+  EXPECT_EQ(loadPng(dir / "egl.png").pixels, loadPng(dir / "osmesa.png").pixels);
 }
 
 TEST(Cli, HelpListsTheKeys) {
