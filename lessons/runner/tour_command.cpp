@@ -141,7 +141,7 @@ std::string handoutHtml(const std::vector<Lesson>& lessons, Language language, b
       h += std::string("<figcaption><span class=\"step\">") +
            (hr ? "Korak " : "Step ") + std::to_string(i + 1) + ".</span> " + htmlLines(stepCaption(l.steps[i], language));
       const std::size_t li = std::size_t(&l - lessons.data());
-      if (li < meshNotes.size() && i < meshNotes[li].size())
+      if (li < meshNotes.size() && i < meshNotes[li].size() && !meshNotes[li][i].empty())  // none for a picture
         h += "<br>\n<span class=\"mesh\">" + htmlEscape(meshNotes[li][i]) + "</span>";
       h += "</figcaption>\n</figure>\n";
     }
