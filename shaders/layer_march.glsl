@@ -26,8 +26,10 @@ int layerCount(vec3 N, vec3 V, vec2 shift, vec2 dx, vec2 dy) {
 struct RayHit {
     vec2 st;            // where the ray first passes under the depth map
     float depth;        // the ray's depth there
+    float mapDepth;     // the depth map there (already read: POM needs it again)
     vec2 previousSt;    // the layer before, still above the map
     float previousDepth;
+    float previousMapDepth;
     float layers;       // layers marched
 };
 
@@ -35,16 +37,17 @@ struct RayHit {
 // coordinates move over the full depth 1: −s·V.xy / V.z.
 RayHit linearSearch(vec2 st, vec2 shift, int layers, vec2 dx, vec2 dy) {
     float step = 1.0 / float(layers);
-    RayHit h = RayHit(st, 0.0, st, 0.0, 0.0);
     float mapDepth = depthAt(st, dx, dy);
+    RayHit h = RayHit(st, 0.0, mapDepth, st, 0.0, mapDepth, 0.0);
     for (int i = 0; i < kLayerLimit; ++i) {
-        if (i >= layers || h.depth >= mapDepth) break;
+        if (i >= layers || h.depth >= h.mapDepth) break;
         h.previousSt = h.st;
         h.previousDepth = h.depth;
+        h.previousMapDepth = h.mapDepth;
         h.st += shift * step;
         h.depth += step;
         h.layers += 1.0;
-        mapDepth = depthAt(h.st, dx, dy);
+        h.mapDepth = depthAt(h.st, dx, dy);
     }
     return h;
 }

@@ -16,9 +16,10 @@ void main() {
     vec2 shift = -depthScale * s.Vt.xy / max(s.Vt.z, 1e-4);
     int layers = layerCount(s.N, s.V, shift, dx, dy);
     RayHit hit = linearSearch(s.st, shift, layers, dx, dy);
-    // Where the ray crosses the map between the two layers, the map taken as linear there.
-    float after = depthAt(hit.st, dx, dy) - hit.depth;                    // <= 0: map above the ray
-    float before = depthAt(hit.previousSt, dx, dy) - hit.previousDepth;   // >= 0: map below the ray
+    // Where the ray crosses the map between the two layers, the map taken as linear there. Both
+    // map depths were read by the search: no texture read more.
+    float after = hit.mapDepth - hit.depth;                  // <= 0: map above the ray
+    float before = hit.previousMapDepth - hit.previousDepth; // >= 0: map below the ray
     float w = before - after > 1e-6 ? before / (before - after) : 1.0;
     vec2 st = mix(hit.previousSt, hit.st, w);
     float depth = mix(hit.previousDepth, hit.depth, w);

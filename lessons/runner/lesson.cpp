@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <span>
 #include <sstream>
 
@@ -158,6 +160,20 @@ std::string readFileInFolder(const Context& c, const toml::node& n, const std::s
 }
 
 std::string readMapFile(const Context& c, const toml::node& n) { return readFileInFolder(c, n, "map file"); }
+
+// Decodes a picture once per version of the file: the window reparses a lesson each time it
+// changes, and the fuzzer thousands of times a second.
+void checkPicture(const std::string& file) {
+  static std::mutex mutex;
+  static std::map<std::string, std::pair<std::uintmax_t, fs::file_time_type>> checked;
+  std::error_code ec;
+  const auto version = std::make_pair(fs::file_size(file, ec), fs::last_write_time(file, ec));
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = checked.find(file);
+  if (!ec && it != checked.end() && it->second == version) return;
+  loadPng(file, 4096);
+  if (!ec) checked[file] = version;
+}
 
 // --- the keys: how each is read into a Scene and how its value is described in a label ---
 
@@ -509,7 +525,7 @@ LessonStep readStep(const Context& base, const toml::table& table, const Scene& 
     if (compare) fail(pc, *picture, "a picture step shows no scene, so it compares none: drop compare");
     step.picture = readFileInFolder(pc, *picture, "picture");
     try {
-      loadPng(step.picture, 4096);  // a broken chart is the lesson's error, found before the class
+      checkPicture(step.picture);  // a broken chart is the lesson's error, found before the class
     } catch (const ImageError& e) {
       fail(pc, *picture, e.what());
     }
