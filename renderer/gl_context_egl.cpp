@@ -29,7 +29,9 @@ class EglContextOwner final : public GlContext {
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
-    if (context_ == EGL_NO_CONTEXT) fail("could not create an OpenGL 3.3 core context");
+    if (context_ == EGL_NO_CONTEXT)
+      fail("could not create an OpenGL 3.3 core context; the driver offers " + whatItOffers(config) +
+           "; bumplab needs OpenGL 3.3 core or newer");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       fail("eglMakeCurrent without a surface failed (EGL_KHR_surfaceless_context missing?)");
     if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress)))
@@ -65,6 +67,25 @@ class EglContextOwner final : public GlContext {
       return getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     }
     return EGL_NO_DISPLAY;
+  }
+  // For the message when 3.3 core fails: a context with no version asked for, made current
+  // without a surface, asked for GL_VERSION and GL_RENDERER.
+  std::string whatItOffers(EGLConfig config) {
+    EGLContext any = eglCreateContext(display_, config, EGL_NO_CONTEXT, nullptr);
+    if (any == EGL_NO_CONTEXT) return "no desktop OpenGL context at all";
+    std::string offers = "a context it cannot make current";
+    if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, any)) {
+      using GetString = const unsigned char* (*)(unsigned);
+      const auto getString = reinterpret_cast<GetString>(eglGetProcAddress("glGetString"));
+      auto text = [&](unsigned name) {
+        const unsigned char* t = getString ? getString(name) : nullptr;
+        return t ? std::string(reinterpret_cast<const char*>(t)) : std::string("?");
+      };
+      offers = "OpenGL " + text(0x1F02) + ", " + text(0x1F01);  // GL_VERSION, GL_RENDERER
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    eglDestroyContext(display_, any);
+    return offers;
   }
   [[noreturn]] void fail(const std::string& what) {
     release();

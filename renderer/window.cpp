@@ -13,6 +13,26 @@ std::string glfwReason() {
   return description ? description : "unknown reason";
 }
 
+// What the driver gives when asked for no particular version, for the message when 3.3 core
+// fails: a hidden window with GLFW's default hints, asked for GL_VERSION and GL_RENDERER.
+std::string whatTheDriverOffers() {
+  glfwDefaultWindowHints();
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  GLFWwindow* probe = glfwCreateWindow(16, 16, "bumplab", nullptr, nullptr);
+  if (!probe) return "no OpenGL context at all (" + glfwReason() + ")";
+  glfwMakeContextCurrent(probe);
+  using GetString = const unsigned char* (*)(unsigned);
+  const auto getString = reinterpret_cast<GetString>(glfwGetProcAddress("glGetString"));
+  auto text = [&](unsigned name) {
+    const unsigned char* t = getString ? getString(name) : nullptr;
+    return t ? std::string(reinterpret_cast<const char*>(t)) : std::string("?");
+  };
+  const std::string offers = "OpenGL " + text(0x1F02) + ", " + text(0x1F01);  // GL_VERSION, GL_RENDERER
+  glfwMakeContextCurrent(nullptr);
+  glfwDestroyWindow(probe);
+  return offers;
+}
+
 }  // namespace
 
 Window::Window(int width, int height, const std::string& title) {
@@ -23,9 +43,11 @@ Window::Window(int width, int height, const std::string& title) {
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // macOS needs it; harmless elsewhere
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
-    std::string reason = glfwReason();
+    const std::string reason = glfwReason();
+    const std::string offers = whatTheDriverOffers();
     glfwTerminate();
-    throw GlContextError("could not open an OpenGL 3.3 core window: " + reason);
+    throw GlContextError("could not open an OpenGL 3.3 core window (" + reason + "); the driver offers " + offers +
+                         "; bumplab needs OpenGL 3.3 core or newer");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);

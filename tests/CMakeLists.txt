@@ -25,6 +25,11 @@ add_test(NAME window_shows_chart_steps_under_xvfb
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:bumplab> run --lesson ${CMAKE_SOURCE_DIR}/lessons/13-measured.toml
                  --frames 6 --size 640x360 --keys Right --print-state)
 set_tests_properties(window_shows_chart_steps_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "\"step\": 2, \"method\": \"pom\"")
+# An old driver (Mesa told to offer only OpenGL 3.0): one line naming what it offers.
+add_test(NAME window_on_an_old_driver_names_what_it_offers_under_xvfb
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:bumplab> run --frames 2 --size 320x180)
+set_tests_properties(window_on_an_old_driver_names_what_it_offers_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION
+  "could not open an OpenGL 3.3 core window .*the driver offers OpenGL 3\\.0 .*bumplab needs OpenGL 3\\.3 core")
 add_test(NAME no_display_says_so_in_one_line
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:bumplab> run)
 set_tests_properties(no_display_says_so_in_one_line PROPERTIES
@@ -33,6 +38,8 @@ set_tests_properties(no_display_says_so_in_one_line PROPERTIES ENVIRONMENT "${TE
 # Under Xvfb, Mesa's GLX driver is dlclose'd before LeakSanitizer looks, which leaves its
 # allocations without symbols to suppress by; leaks are checked by every other test.
 set_tests_properties(window_runs_frames_under_xvfb window_keys_toggle_terms_under_xvfb window_shows_chart_steps_under_xvfb PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
+set_tests_properties(window_on_an_old_driver_names_what_it_offers_under_xvfb PROPERTIES ENVIRONMENT
+  "${TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0;MESA_GL_VERSION_OVERRIDE=3.0")
 
 # Benchmarks are programs, not tests: run build/bumplab_bench by hand.
 add_executable(bumplab_bench benchmarks.cpp)

@@ -447,6 +447,18 @@ TEST(GlVersionCheck, AnOldDriverIsRefusedInOneLineNamingWhatItOffers) {
         << r.output;
     EXPECT_NE(r.output.find("bumplab needs OpenGL 3.3 core or newer"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
+
+    // The EGL back end, the same way. (Its driver is dlclose'd before LeakSanitizer looks: see
+    // Cli.EglBackendDrawsWhatOsmesaDraws.)
+    r = test::runShell(std::string("ASAN_OPTIONS=detect_leaks=0 MESA_GL_VERSION_OVERRIDE=") + version + " " +
+                       test::bumplabBinary() + " render --backend egl --method phong --size 64x36 --out " + out.string());
+    EXPECT_EQ(r.exitCode, 1) << version << ": " << r.output;
+    EXPECT_EQ(countLines(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find("bumplab: error: EGL: could not create an OpenGL 3.3 core context; the driver offers OpenGL " +
+                            std::string(version) + " "),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
   }
 }
 
