@@ -103,7 +103,7 @@ TEST(PictureStep, TheMeasuredLessonShowsTheBenchAndStabilityCharts) {
   std::vector<std::string> pictures;
   for (const LessonStep& step : lesson.steps)
     if (!step.picture.empty()) pictures.push_back(fs::path(step.picture).filename().string());
-  EXPECT_EQ(pictures, (std::vector<std::string>{"tradeoff.png", "triangles.png", "stability.png"}));
+  EXPECT_EQ(pictures, (std::vector<std::string>{"tradeoff.png", "tradeoff-zoom.png", "triangles.png", "stability.png"}));
   for (const LessonStep& step : lesson.steps)
     if (!step.picture.empty()) EXPECT_GE(loadPng(step.picture).width, 1000) << step.picture << ": big enough to read";
 }

@@ -134,14 +134,26 @@ def tradeoff(args):
     peer = [g for g in groups if abs(g[1] - args.peer_depth) < 1e-6] or groups[:1]
     phong_levels = [r["level"] for r in rows if r["method"] == "phong" and r["map"] != "none"]
     mesh_level = max(set(phong_levels), key=phong_levels.count) if phong_levels else 0
-    fig, axes = plt.subplots(2, len(peer), figsize=(8.2 * len(peer), 11.5), squeeze=False)
+    # --rows: both (the bench's chart), or one row of it alone (larger, for a lesson step).
+    nrows = 2 if args.rows == "both" else 1
+    fig, axes = plt.subplots(nrows, len(peer), figsize=(8.2 * len(peer), 5.75 * nrows), squeeze=False)
     for col, (m, depth) in enumerate(peer):
         g = [r for r in rows if (r["map"], r["depth_scale"]) == (m, depth)]
         res = "%s, %d views" % (g[0]["resolution"], g[0]["views"])
-        top, bottom = axes[0][col], axes[1][col]
-        draw_group(top, g, mesh_level, zoom=False)
-        top.set_xscale("log")
-        top.set_title("%s map, depth scale %.2f: every setting" % (m, depth))
+        top = axes[0][col] if args.rows != "zoom" else None
+        bottom = axes[nrows - 1][col] if args.rows != "top" else None
+        drawn = [ax for ax in (top, bottom) if ax is not None]
+        if top is not None:
+            draw_group(top, g, mesh_level, zoom=False)
+            top.set_xscale("log")
+            top.set_title("%s map, depth scale %.2f: every setting" % (m, depth))
+            top.legend(fontsize=8, loc="upper right", ncol=2)
+        for ax in drawn:
+            ax.set_xlabel("time per frame (ms; %s; median after warm-up)" % res)
+            ax.set_ylabel("error against the displaced surface (RMSE, linear RGB)")
+            ax.grid(True, which="both", alpha=0.3)
+        if bottom is None:
+            continue
         # The zoom: the parallax family against the peers, where the choice is made.
         z = [r for r in g if r["method"] in MARCHING]
         draw_group(bottom, z, mesh_level, zoom=True)
@@ -158,11 +170,6 @@ def tradeoff(args):
             pad = (max(ys) - min(ys)) * 0.08 + 1e-5
             bottom.set_ylim(min(ys) - pad, max(ys) + pad)
         bottom.set_title("%s: steep, POM and relief settings against the peers (zoom)" % m)
-        for ax in (top, bottom):
-            ax.set_xlabel("time per frame (ms; %s; median after warm-up)" % res)
-            ax.set_ylabel("error against the displaced surface (RMSE, linear RGB)")
-            ax.grid(True, which="both", alpha=0.3)
-        top.legend(fontsize=8, loc="upper right", ncol=2)
         bottom.legend(fontsize=8, loc="upper right")
     fig.suptitle("Speed against accuracy (lower left is better). Stars: peer presets; black-edged: bumplab's "
                  "defaults; dashed: the Pareto front", fontsize=12)
@@ -312,6 +319,8 @@ def main():
     t.add_argument("csv")
     t.add_argument("out")
     t.add_argument("--peer-depth", type=float, default=0.1)
+    t.add_argument("--rows", choices=("both", "top", "zoom"), default="both",
+                   help="top: every setting; zoom: the parallax family against the peers")
     n = sub.add_parser("triangles")
     n.add_argument("csv")
     n.add_argument("out")
