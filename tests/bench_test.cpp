@@ -22,15 +22,8 @@ std::vector<std::string> split(const std::string& line) {
   return fields;
 }
 
-std::string fileText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool isPng(const std::filesystem::path& file) {
-  const std::string text = fileText(file);
+  const std::string text = test::readFile(file);
   return text.size() > 1000 && text.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
 
@@ -69,7 +62,7 @@ TEST(Bench, QuickRunWritesTheCsvReportAndCharts) {
                         "displaced"})
     EXPECT_TRUE(methods.count(m)) << m;
 
-  const std::string report = fileText(dir / "report.md");
+  const std::string report = test::readFile(dir / "report.md");
   for (const char* must : {"Pareto", "peer-pom-8-32", "chord error", "glFinish wall time"})
     EXPECT_NE(report.find(must), std::string::npos) << must;
   EXPECT_TRUE(isPng(dir / "tradeoff.png"));
@@ -91,7 +84,7 @@ TEST(CsvTable, QuotesOnlyWhatNeedsIt) {
   t.add({"say \"hi\"", ""});
   EXPECT_THROW(t.add({"one"}), std::logic_error);
   t.write(dir / "t.csv");
-  EXPECT_EQ(fileText(dir / "t.csv"), "a,b\nplain,\"with,comma\"\n\"say \"\"hi\"\"\",\n");
+  EXPECT_EQ(test::readFile(dir / "t.csv"), "a,b\nplain,\"with,comma\"\n\"say \"\"hi\"\"\",\n");
   EXPECT_EQ(fixed(std::nan(""), 2), "nan");
   EXPECT_EQ(fixed(1.0 / 0.0, 2), "inf");
   EXPECT_EQ(fixed(0.126, 2), "0.13");

@@ -26,20 +26,11 @@ namespace fs = std::filesystem;
 using test::CommandResult;
 using test::Restrictions;
 
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeBytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
 // Every file under `dir` (names relative to it) with its bytes: what "nothing lost" compares.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = readBytes(entry.path());
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = test::readFile(entry.path());
   return files;
 }
 
@@ -330,7 +321,7 @@ TEST(BadLesson, TenMegabytesAreRefusedUnreadAndQuickly) {
   {
     std::string text = "title = \"ten megabytes\"\n[[step]]\nmethod = \"phong\n";  // broken from line 3
     text.resize(std::size_t(10) << 20, 'x');
-    writeBytes(file, text);
+    test::writeFile(file, text);
   }
   const std::string expected = file.string() + ":1: file is 10485760 bytes, over the 1 MiB a lesson may have";
 
@@ -515,13 +506,13 @@ TEST(NoDisplay, TheWindowCommandSaysSoInOneLine) {
 // tour's own error naming ./bumplab-stills shows the fallback was taken.
 TEST(NoDisplay, PlainBumplabFallsBackToTheStills) {
   const fs::path dir = test::scratchDir("no-display");
-  writeBytes(dir / "bumplab-stills", "in the way");
+  test::writeFile(dir / "bumplab-stills", "in the way");
   CommandResult r = test::runShell("cd " + dir.string() + " && env -u DISPLAY -u WAYLAND_DISPLAY " + test::bumplabBinary());
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_EQ(countLines(r.output), 2u) << r.output;
   EXPECT_EQ(r.output.rfind("bumplab: no display", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("bumplab-stills"), std::string::npos) << r.output;
-  EXPECT_EQ(readBytes(dir / "bumplab-stills"), "in the way");
+  EXPECT_EQ(test::readFile(dir / "bumplab-stills"), "in the way");
 }
 
 }  // namespace

@@ -45,16 +45,6 @@ private:
     fs::path path_;
 };
 
-void writeBytes(const fs::path& path, std::string_view bytes) {
-    std::ofstream(path, std::ios::binary)
-        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-std::string readBytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The message of the ImageError loadPng throws, or "" if it loads.
 std::string loadError(const fs::path& path, int maxDimension = 8192) {
     try {
@@ -156,7 +146,7 @@ TEST(ImageTest, LoadsPalettedImages) {
         "\x00\x01\x02"
         "\x02\x01\x00",
         6);
-    writeBytes(dir / "pal8.png", encodePng(3, 2, 8, PngColorType::Palette, rows, palette));
+    test::writeFile(dir / "pal8.png", encodePng(3, 2, 8, PngColorType::Palette, rows, palette));
     const Image img = loadPng(dir / "pal8.png");
     ASSERT_EQ(img.channels, 3);
     EXPECT_EQ(img.bitDepth, 8);
@@ -177,7 +167,7 @@ TEST(ImageTest, LoadsPalettedImages) {
         "\x1B\x00"
         "\xE4\x40",
         4);  // row 0: 0,1,2,3,0   row 1: 3,2,1,0,1
-    writeBytes(dir / "pal2.png",
+    test::writeFile(dir / "pal2.png",
                encodePng(5, 2, 2, PngColorType::Palette, packed, palette4 + trns));
     const Image small = loadPng(dir / "pal2.png");
     ASSERT_EQ(small.channels, 4);
@@ -191,7 +181,7 @@ TEST(ImageTest, LoadsPalettedImages) {
 
 TEST(ImageTest, LoadsGreyAndGreyAlphaImages) {
     TempDir dir;
-    writeBytes(dir / "grey1.png",
+    test::writeFile(dir / "grey1.png",
                encodePng(10, 1, 1, PngColorType::Grey, std::string("\xA5\xC0", 2)));
     const Image bits = loadPng(dir / "grey1.png");
     ASSERT_EQ(bits.channels, 1);
@@ -199,14 +189,14 @@ TEST(ImageTest, LoadsGreyAndGreyAlphaImages) {
     const int expected[10] = {1, 0, 1, 0, 0, 1, 0, 1, 1, 1};
     for (int x = 0; x < 10; ++x) EXPECT_EQ(bits.at(x, 0, 0), static_cast<float>(expected[x])) << x;
 
-    writeBytes(dir / "ga8.png",
+    test::writeFile(dir / "ga8.png",
                encodePng(2, 1, 8, PngColorType::GreyAlpha, std::string("\x10\x20\x30\x40", 4)));
     const Image ga = loadPng(dir / "ga8.png");
     ASSERT_EQ(ga.channels, 2);
     EXPECT_EQ(ga.at(1, 0, 0), 0x30 / 255.0f);
     EXPECT_EQ(ga.at(1, 0, 1), 0x40 / 255.0f);
 
-    writeBytes(dir / "ga16.png",
+    test::writeFile(dir / "ga16.png",
                encodePng(1, 1, 16, PngColorType::GreyAlpha, be16(1) + be16(65534)));
     const Image ga16 = loadPng(dir / "ga16.png");
     ASSERT_EQ(ga16.channels, 2);
@@ -215,7 +205,7 @@ TEST(ImageTest, LoadsGreyAndGreyAlphaImages) {
     EXPECT_EQ(ga16.at(0, 0, 1), 65534 / 65535.0f);
 
     // Grey with a tRNS key colour also gains an alpha channel.
-    writeBytes(dir / "greykey.png",
+    test::writeFile(dir / "greykey.png",
                encodePng(2, 1, 8, PngColorType::Grey, std::string("\x07\x09", 2),
                          pngChunk("tRNS", be16(7))));
     const Image key = loadPng(dir / "greykey.png");
@@ -251,7 +241,7 @@ std::string interlacedGreyPng(int w, int h) {
 TEST(ImageTest, LoadsInterlacedImages) {
     TempDir dir;
     for (auto [w, h] : {std::pair{1, 1}, {7, 5}, {3, 9}, {33, 17}}) {
-        writeBytes(dir / "adam7.png", interlacedGreyPng(w, h));
+        test::writeFile(dir / "adam7.png", interlacedGreyPng(w, h));
         const Image img = loadPng(dir / "adam7.png");
         ASSERT_EQ(img.width, w);
         ASSERT_EQ(img.height, h);
@@ -266,13 +256,13 @@ TEST(ImageTest, SkipsAncillaryChunksAndTrailingBytes) {
     const std::string png =
         encodePng(2, 2, 8, PngColorType::Grey, std::string("\x01\x02\x03\x04", 4),
                   pngChunk("tEXt", std::string("Comment\0bumplab", 15)));
-    writeBytes(dir / "extra.png", png + "trailing garbage");
+    test::writeFile(dir / "extra.png", png + "trailing garbage");
     EXPECT_EQ(loadPng(dir / "extra.png").at(1, 1, 0), 4 / 255.0f);
 }
 
 TEST(ImageTest, MaxDimensionIsInclusive) {
     TempDir dir;
-    writeBytes(dir / "wide.png", greyPng(20, 10));
+    test::writeFile(dir / "wide.png", greyPng(20, 10));
     EXPECT_EQ(loadPng(dir / "wide.png", 20).width, 20);
     const std::string message = loadError(dir / "wide.png", 19);
     EXPECT_NE(message.find("20x10 pixels, larger than the limit of 19"), std::string::npos)
@@ -320,7 +310,7 @@ TEST(ImageTest, RefusesBadFilesWithClearReasons) {
     };
     for (const Case& c : cases) {
         const fs::path path = dir / (std::string(c.name) + ".png");
-        writeBytes(path, c.bytes);
+        test::writeFile(path, c.bytes);
         const auto start = std::chrono::steady_clock::now();
         const std::string message = loadError(path);
         const double seconds =
@@ -338,7 +328,7 @@ TEST(ImageTest, RefusesMissingFilesDirectoriesAndHugeFiles) {
 
     // A sparse 300 MiB file costs no disk; it must be refused from its size, unread.
     const fs::path huge = dir / "huge.png";
-    writeBytes(huge, greyPng(4, 4));
+    test::writeFile(huge, greyPng(4, 4));
     fs::resize_file(huge, 300u << 20);
     const std::string message = loadError(huge);
     EXPECT_NE(message.find("larger than the 256 MiB limit"), std::string::npos) << message;
@@ -348,8 +338,8 @@ TEST(ImageTest, RefusesMissingFilesDirectoriesAndHugeFiles) {
 TEST(ImageTest, RefusesUnreadableFile) {
     TempDir dir;
     fs::permissions(dir.path(), fs::perms(0755));  // the unprivileged child must reach the file
-    writeBytes(dir / "locked.png", greyPng(4, 4));
-    writeBytes(dir / "open.png", greyPng(4, 4));
+    test::writeFile(dir / "locked.png", greyPng(4, 4));
+    test::writeFile(dir / "open.png", greyPng(4, 4));
     fs::permissions(dir / "locked.png", fs::perms::none);
     fs::permissions(dir / "open.png", fs::perms(0644));
     const std::string message = test::inRestrictedChild({.unprivileged = true}, [&] {
@@ -385,7 +375,7 @@ TEST(AtomicWriteTest, ReplacesTheFileAndLeavesNoTemporary) {
     TempDir dir;
     writeFileAtomically(dir / "out.txt", "first");
     writeFileAtomically(dir / "out.txt", "second");
-    EXPECT_EQ(readBytes(dir / "out.txt"), "second");
+    EXPECT_EQ(test::readFile(dir / "out.txt"), "second");
     EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"out.txt"});
 }
 
@@ -397,20 +387,20 @@ TEST(AtomicWriteTest, FailsCleanlyForMissingOrNonDirectoryParent) {
         << message;
     EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
 
-    writeBytes(dir / "plain", "file");
+    test::writeFile(dir / "plain", "file");
     message = writeError(dir / "plain/out.png", "x");
     EXPECT_NE(message.find("Not a directory"), std::string::npos) << message;
-    EXPECT_EQ(readBytes(dir / "plain"), "file");
+    EXPECT_EQ(test::readFile(dir / "plain"), "file");
 }
 
 TEST(AtomicWriteTest, FailedRenameLeavesTargetAndNoTemporary) {
     TempDir dir;
     fs::create_directory(dir / "target");
-    writeBytes(dir / "target/inside", "kept");
+    test::writeFile(dir / "target/inside", "kept");
     const std::string message = writeError(dir / "target", "x");
     EXPECT_TRUE(startsWith(message, (dir / "target").string() + ": cannot replace file"))
         << message;
-    EXPECT_EQ(readBytes(dir / "target/inside"), "kept");
+    EXPECT_EQ(test::readFile(dir / "target/inside"), "kept");
     EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"target"});
 }
 
@@ -418,7 +408,7 @@ TEST(AtomicWriteTest, FailedRenameLeavesTargetAndNoTemporary) {
 // old file intact and remove the partial temporary.
 TEST(AtomicWriteTest, FailedWriteLeavesExistingFileUnchanged) {
     TempDir dir;
-    writeBytes(dir / "map.png", "old contents");
+    test::writeFile(dir / "map.png", "old contents");
     rlimit old{};
     ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
     rlimit small = old;
@@ -432,7 +422,7 @@ TEST(AtomicWriteTest, FailedWriteLeavesExistingFileUnchanged) {
     EXPECT_TRUE(startsWith(message, (dir / "map.png").string() + ": cannot write temporary file"))
         << message;
     EXPECT_NE(message.find("File too large"), std::string::npos) << message;
-    EXPECT_EQ(readBytes(dir / "map.png"), "old contents");
+    EXPECT_EQ(test::readFile(dir / "map.png"), "old contents");
     EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"map.png"});
 }
 
@@ -443,7 +433,7 @@ TEST(AtomicWriteTest, ReadOnlyDirectoryLeavesExistingFileUnchanged) {
     fs::permissions(dir.path(), fs::perms(0755));
     fs::create_directory(dir / "ro");
     fs::create_directory(dir / "open");
-    writeBytes(dir / "ro/map.png", "old contents");
+    test::writeFile(dir / "ro/map.png", "old contents");
     fs::permissions(dir / "ro/map.png", fs::perms(0644));
     fs::permissions(dir / "ro", fs::perms(0555));
     fs::permissions(dir / "open", fs::perms::all);
@@ -456,9 +446,9 @@ TEST(AtomicWriteTest, ReadOnlyDirectoryLeavesExistingFileUnchanged) {
                                         (dir / "ro").string() + ": Permission denied"))
         << message;
     EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 0) << message;
-    EXPECT_EQ(readBytes(dir / "ro/map.png"), "old contents");
+    EXPECT_EQ(test::readFile(dir / "ro/map.png"), "old contents");
     EXPECT_EQ(listing(dir / "ro"), std::vector<std::string>{"map.png"});
-    EXPECT_EQ(readBytes(dir / "open/map.png"), "new");
+    EXPECT_EQ(test::readFile(dir / "open/map.png"), "new");
     EXPECT_EQ(listing(dir / "open"), std::vector<std::string>{"map.png"});
 }
 

@@ -28,11 +28,6 @@ std::vector<Lesson> shippedLessons() {
   return lessons;
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
-
 std::size_t countLines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
 
 // --- the shipped set ---
@@ -159,7 +154,7 @@ TEST(Lessons, MapFilesResolveInsideTheLessonsFolder) {
   fs::create_directories(dir / "maps");
   fs::copy_file(test::sourceDir() / "media/maps/bump_normal.png", dir / "maps/n.png");
   fs::copy_file(test::sourceDir() / "media/maps/bump_depth.png", dir / "maps/d.png");
-  writeText(dir / "l.toml", "title = \"t\"\n[[step]]\nmethod = \"normal\"\nnormal_map = \"maps/n.png\"\n"
+  test::writeFile(dir / "l.toml", "title = \"t\"\n[[step]]\nmethod = \"normal\"\nnormal_map = \"maps/n.png\"\n"
                             "depth_map = \"./maps/../maps/d.png\"\n[[step]]\nmaps = \"dent\"\n");
   Lesson l = loadLesson(dir / "l.toml");
   EXPECT_EQ(fs::path(l.steps[0].scene.bumps.normalMapFile), fs::weakly_canonical(dir / "maps/n.png"));
@@ -220,10 +215,10 @@ std::vector<Malformed> malformedCases() {
 
 TEST(Lessons, MalformedFilesNameFileLineAndKey) {
   const fs::path dir = test::scratchDir("lesson-malformed");
-  writeText(dir / "l.toml", "not a map, but a file that exists\n");
+  test::writeFile(dir / "l.toml", "not a map, but a file that exists\n");
   for (const Malformed& m : malformedCases()) {
     const fs::path file = dir / (std::string(m.name) + ".toml");
-    writeText(file, m.text);
+    test::writeFile(file, m.text);
     try {
       loadLesson(file);
       ADD_FAILURE() << m.name << ": no error";
@@ -255,7 +250,7 @@ TEST(Lessons, BrokenLessonsFailCleanlyOnTheCommandLine) {
   for (const Malformed& m : malformedCases()) {
     if (std::string(m.name) == "too-big" || std::string(m.name) == "map-pair") continue;  // covered above
     const fs::path file = dir / (std::string(m.name) + ".toml");
-    writeText(file, m.text);
+    test::writeFile(file, m.text);
     test::CommandResult r = test::runBumplab("render --lesson " + file.string() + " --size 64x36 --out " + out.string());
     EXPECT_EQ(r.exitCode, 1) << m.name << ": " << r.output;  // an error, not a crash (a signal gives -1)
     EXPECT_NE(r.output.find(file.string() + ":" + std::to_string(m.line) + ":"), std::string::npos) << m.name << ": " << r.output;
@@ -283,7 +278,7 @@ TEST(Lessons, StepOutOfRangeNamesTheLessonAndItsSteps) {
 
 TEST(Lessons, RenderLessonStepTakesCommandLineOverrides) {
   const fs::path dir = test::scratchDir("lesson-render");
-  writeText(dir / "l.toml", "title = \"t\"\n[[step]]\nmethod = \"gouraud\"\nlevel = 5\ncaption = \"c\"\n"
+  test::writeFile(dir / "l.toml", "title = \"t\"\n[[step]]\nmethod = \"gouraud\"\nlevel = 5\ncaption = \"c\"\n"
                             "[[step]]\ncompare = { terms = [\"ambient\"] }\n");
   test::CommandResult r = test::runBumplab("render --lesson " + (dir / "l.toml").string() +
                                            " --step 2 --method flat --size 128x72 --no-ui --stats --out " +
@@ -302,7 +297,7 @@ TEST(Tour, WritesOnePngPerStepAndAHandout) {
   // Two short lessons of the shipped set and one made here, with HTML to escape.
   for (const char* name : {"01-phong-terms.toml", "04-reading-normal-maps.toml"})
     fs::copy_file(shippedDir() / name, lessons / name);
-  writeText(lessons / "99-escape.toml", "title = \"A <b>bold</b> & 'quoted' lesson\"\n[[step]]\n"
+  test::writeFile(lessons / "99-escape.toml", "title = \"A <b>bold</b> & 'quoted' lesson\"\n[[step]]\n"
                                         "caption = \"I = Iₐ·kₐ <script>\"\ncaption_hr = \"čćšžđ\"\n");
   test::CommandResult r = test::runBumplab("tour --out " + out.string() + " --lessons " + lessons.string() +
                                            " --size 160x90");
@@ -331,7 +326,7 @@ TEST(Tour, WritesOnePngPerStepAndAHandout) {
 
 TEST(Tour, CroatianHandoutAndABrokenLessonStopsItBeforeAnyOutput) {
   const fs::path lessons = test::scratchDir("tour-hr"), out = test::scratchDir("tour-hr-out") / "o";
-  writeText(lessons / "01-a.toml", "title = \"Light\"\ntitle_hr = \"Svjetlo\"\n[[step]]\ncaption = \"en\"\ncaption_hr = \"hr\"\n");
+  test::writeFile(lessons / "01-a.toml", "title = \"Light\"\ntitle_hr = \"Svjetlo\"\n[[step]]\ncaption = \"en\"\ncaption_hr = \"hr\"\n");
   test::CommandResult r = test::runBumplab("tour --out " + out.string() + " --lessons " + lessons.string() +
                                            " --size 96x54 --lang hr");
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -342,7 +337,7 @@ TEST(Tour, CroatianHandoutAndABrokenLessonStopsItBeforeAnyOutput) {
   EXPECT_NE(html.find("Korak 1.</span> hr"), std::string::npos);
 
   const fs::path out2 = test::scratchDir("tour-broken") / "o";
-  writeText(lessons / "02-b.toml", "title = \"b\"\n[[step]]\nmethod = \"wood\"\n");
+  test::writeFile(lessons / "02-b.toml", "title = \"b\"\n[[step]]\nmethod = \"wood\"\n");
   r = test::runBumplab("tour --out " + out2.string() + " --lessons " + lessons.string() + " --size 96x54");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("02-b.toml:3: key 'method'"), std::string::npos) << r.output;

@@ -16,11 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-}
-
 // A 40x20 chart: white, with a pure red left half.
 fs::path writeChart(const fs::path& dir) {
   std::vector<std::uint8_t> rgb(40 * 20 * 3, 255);
@@ -37,7 +32,7 @@ fs::path writeChart(const fs::path& dir) {
 TEST(PictureStep, FitsThePictureAboveTheCaptionAndKeepsTheScene) {
   const fs::path dir = test::scratchDir("picture-step");
   writeChart(dir);
-  writeText(dir / "l.toml",
+  test::writeFile(dir / "l.toml",
             "title = \"t\"\n[[step]]\nmethod = \"gouraud\"\ncaption = \"a\"\n"
             "[[step]]\npicture = \"charts/c.png\"\ncaption = \"the chart\"\n[[step]]\ncaption = \"b\"\n");
   const Lesson lesson = loadLesson(dir / "l.toml");
@@ -72,7 +67,7 @@ TEST(PictureStep, FitsThePictureAboveTheCaptionAndKeepsTheScene) {
 TEST(PictureStep, BadPicturesAreTheLessonsErrorNamingThePath) {
   const fs::path dir = test::scratchDir("picture-step-bad");
   writeChart(dir);
-  writeText(dir / "broken.png", "\x89PNG\r\n\x1a\nnot really");
+  test::writeFile(dir / "broken.png", "\x89PNG\r\n\x1a\nnot really");
   struct Case {
     const char* body;
     const char* message;
@@ -84,7 +79,7 @@ TEST(PictureStep, BadPicturesAreTheLessonsErrorNamingThePath) {
       {"picture = \"charts/c.png\"\ncompare = { method = \"flat\" }", "drop compare"},
   };
   for (const Case& c : cases) {
-    writeText(dir / "l.toml", std::string("title = \"t\"\n[[step]]\n") + c.body + "\n");
+    test::writeFile(dir / "l.toml", std::string("title = \"t\"\n[[step]]\n") + c.body + "\n");
     try {
       loadLesson(dir / "l.toml");
       ADD_FAILURE() << c.body << ": no error";

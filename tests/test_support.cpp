@@ -5,6 +5,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <fcntl.h>
 #include <grp.h>
@@ -19,18 +21,18 @@ GlContext& headlessContext() {
   return *context;
 }
 
-CommandResult runBumplab(const std::string& arguments) {
-  std::string command = std::string(BUMPLAB_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+CommandResult runBumplab(const std::string& arguments) { return runShell(std::string(BUMPLAB_BINARY) + " " + arguments); }
 
 std::filesystem::path sourceDir() { return BUMPLAB_SOURCE_DIR; }
+
+std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeFile(const std::filesystem::path& file, std::string_view bytes) {
+  std::ofstream(file, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
 
 std::string bumplabBinary() { return BUMPLAB_BINARY; }
 

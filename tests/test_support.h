@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace bumplab::test {
 
@@ -20,6 +21,8 @@ struct CommandResult {
 CommandResult runBumplab(const std::string& arguments);
 
 std::filesystem::path sourceDir();
+std::string readFile(const std::filesystem::path& file);  // its bytes; "" when it cannot be read
+void writeFile(const std::filesystem::path& file, std::string_view bytes);  // plainly, not atomically
 std::filesystem::path scratchDir(const std::string& name);  // fresh, under the temp directory
 
 // --- Read-only and full targets (issue 6, "nothing lost"), for root too ---

@@ -113,10 +113,15 @@ FloatImage composeDifference(const FloatImage& a, const FloatImage& b, float gai
   return out;
 }
 
-const Image& LessonRenderer::picture(const std::string& file) {
+const FloatImage& LessonRenderer::fittedPicture(const std::string& file, int width, int height, int areaHeight,
+                                                glm::vec3 background) {
+  const auto key = std::make_tuple(file, width, height, areaHeight, background);
+  if (key == fittedKey_ && !fitted_.rgba.empty()) return fitted_;
   auto it = pictures_.find(file);
   if (it == pictures_.end()) it = pictures_.emplace(file, loadPng(file, 4096)).first;
-  return it->second;
+  fitted_ = fitPicture(it->second, width, height, areaHeight, background);
+  fittedKey_ = key;
+  return fitted_;
 }
 
 FloatImage fitPicture(const Image& picture, int width, int height, int areaHeight, glm::vec3 background) {
@@ -169,7 +174,7 @@ FloatImage LessonRenderer::renderStep(const LessonStep& step, const std::string&
       FloatImage scratch{o.width, o.height, std::vector<float>(std::size_t(o.width) * std::size_t(o.height) * 4, 0.0f)};
       areaHeight = drawCaptionBand(scratch, heading, stepCaption(step, o.language));
     }
-    image = fitPicture(picture(step.picture), o.width, o.height, areaHeight, step.scene.background);
+    image = fittedPicture(step.picture, o.width, o.height, areaHeight, step.scene.background);
   } else if (!step.compare) {
     image = renderScene(step.scene, o.width, o.height, o.maxLevel, o.supersample);
   } else if (step.mode == CompareMode::Split) {

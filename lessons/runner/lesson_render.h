@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -51,11 +52,15 @@ class LessonRenderer {
 
  private:
   RenderTarget& target(int width, int height);
-  const Image& picture(const std::string& file);
+  // A picture step's file fitted to a frame: decoded once, fitted again only when the file or
+  // the frame changes (the window draws the same step every frame).
+  const FloatImage& fittedPicture(const std::string& file, int width, int height, int areaHeight, glm::vec3 background);
   Renderer& renderer_;
   std::map<std::pair<int, int>, std::unique_ptr<RenderTarget>> targets_;
   std::vector<LevelDrawn> levelsDrawn_;
   std::map<std::string, Image> pictures_;  // picture steps' files, decoded once
+  std::tuple<std::string, int, int, int, glm::vec3> fittedKey_;
+  FloatImage fitted_;
 };
 
 // --- composition on the CPU (exposed for tests) ---
